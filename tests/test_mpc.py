@@ -13,14 +13,17 @@ import dataclasses
 import math
 from collections.abc import Callable
 
+import clarabel
 import numpy as np
 import pytest
+import scipy.sparse as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sumo_apf.config import LateralMpcParams, VehicleParams
 from sumo_apf.control import bicycle
-from sumo_apf.control.mpc import LateralMpc, LateralProblem
+from sumo_apf.control.mpc import LateralMpc, LateralProblem, matrix_powers
+from sumo_apf.qp import default_settings
 
 VEH = VehicleParams()
 PARAMS = LateralMpcParams()
@@ -267,47 +270,124 @@ def test_any_bounded_problem_solves_within_limits(speed, vy, r, psi, lateral, pr
 # ---------------------------------------------------------------- the QP itself
 
 
-def reference_constraint_matrix(mpc: LateralMpc, speed: float) -> np.ndarray:
-    """The equality block assembled naively with loops, to check the scattered one."""
-    p = mpc.params
-    Ad, Bd = bicycle.euler_matrices(VEH, speed, DT, p)
-    n, nc, nx = p.horizon, p.control_horizon, bicycle.N_STATES
-    nz = nx * n + 2 * nc + 1
-    M = np.zeros((nx * n + nc, nz))
-    for k in range(n):
-        M[nx * k : nx * k + nx, nx * k : nx * k + nx] = np.eye(nx)
-        if k > 0:
-            M[nx * k : nx * k + nx, nx * (k - 1) : nx * k] = -Ad
-        M[nx * k : nx * k + nx, nx * n + min(k, nc - 1)] = -Bd[:, 0]
-    for k in range(nc):
-        M[nx * n + k, nx * n + k] = 1.0
-        if k > 0:
-            M[nx * n + k, nx * n + k - 1] = -1.0
-        M[nx * n + k, nx * n + nc + k] = -1.0
-    return M
-
-
-@pytest.mark.parametrize("speed", [0.0, 7.0, 25.0])
-def test_scattered_dynamics_match_naive_assembly(speed: float) -> None:
-    mpc = LateralMpc(VEH, PARAMS, DT)
+def simulated_outputs(speed: float, x0: np.ndarray, prev: float, du: np.ndarray) -> np.ndarray:
+    """[psi_1, Y_1, psi_2, ...] of the Euler model stepped one tick at a time."""
     Ad, Bd = bicycle.euler_matrices(VEH, speed, DT, PARAMS)
-    zeros = np.zeros(PARAMS.horizon)
-    A_data, _, _ = mpc._fill(Ad, Bd, np.zeros(4), 0.0, zeros, zeros)
-    pattern = mpc._qp.A_pattern.copy()
-    pattern.data = A_data
-    n_eq = bicycle.N_STATES * PARAMS.horizon + PARAMS.control_horizon
-    np.testing.assert_array_equal(pattern.toarray()[:n_eq], reference_constraint_matrix(mpc, speed))
+    delta = prev + np.cumsum(du)
+    x, out = np.array(x0, dtype=float), []
+    for k in range(PARAMS.horizon):
+        x = Ad @ x + Bd[:, 0] * delta[min(k, len(du) - 1)]
+        out += [x[bicycle.IDX_PSI], x[bicycle.IDX_Y]]
+    return np.array(out)
+
+
+def sparse_form_steer(speed: float, problem: LateralProblem) -> float:
+    """delta_0 of eqs 28-30 posed the textbook way, states as variables and the
+    dynamics as equalities, assembled with loops and solved with default settings."""
+    p, veh = PARAMS, VEH
+    n, nc, nx = p.horizon, p.control_horizon, bicycle.N_STATES
+    Ad, Bd = bicycle.euler_matrices(veh, speed, DT, p)
+    iu, ie = nx * n, nx * n + nc  # z = [x_1..x_n | Du_0..Du_nc-1 | eps]
+    nz = ie + 1
+    prev = problem.steer
+    x0 = np.array([problem.vy, problem.heading, problem.yaw_rate, problem.lateral])
+    P = np.zeros((nz, nz))
+    q = np.zeros(nz)
+    for k in range(n):
+        P[nx * k + 1, nx * k + 1] = 2 * p.q_heading
+        P[nx * k + 3, nx * k + 3] = 2 * p.q_lateral
+        q[nx * k + 1] = -2 * p.q_heading * problem.psi_ref[k]
+        q[nx * k + 3] = -2 * p.q_lateral * problem.y_ref[k]
+    for j in range(nc):
+        P[iu + j, iu + j] = 2 * p.r_steer_rate
+    P[ie, ie] = 2 * p.slack_weight
+    eq, beq = [], []
+    for k in range(n):  # x_{k+1} - A x_k - B (prev + sum_{j <= min(k, nc-1)} Du_j) = 0
+        row = np.zeros((nx, nz))
+        row[:, nx * k : nx * k + nx] = np.eye(nx)
+        if k > 0:
+            row[:, nx * (k - 1) : nx * k] = -Ad
+        for j in range(min(k, nc - 1) + 1):
+            row[:, iu + j] -= Bd[:, 0]
+        eq.append(row)
+        beq.append(Bd[:, 0] * prev + (Ad @ x0 if k == 0 else 0.0))
+    ineq, bineq = [], []
+    for k in range(n):
+        for idx, ref, tol in ((1, problem.psi_ref[k], p.max_heading_error),
+                              (3, problem.y_ref[k], p.max_lateral_error)):  # fmt: skip
+            for sign in (1.0, -1.0):
+                row = np.zeros(nz)
+                row[nx * k + idx], row[ie] = sign, -1.0
+                ineq.append(row)
+                bineq.append(tol + sign * ref)
+    for j in range(nc):
+        for sign in (1.0, -1.0):
+            row = np.zeros(nz)
+            row[iu : iu + j + 1] = sign
+            ineq.append(row)
+            bineq.append(veh.max_steer - sign * prev)
+            row = np.zeros(nz)
+            row[iu + j] = sign
+            ineq.append(row)
+            bineq.append(veh.max_steer_rate * DT)
+    row = np.zeros(nz)
+    row[ie] = -1.0
+    ineq.append(row)
+    bineq.append(0.0)
+    A = sp.csc_matrix(np.vstack(eq + [np.array(ineq)]))
+    b = np.concatenate([np.concatenate(beq), bineq])
+    cones = [clarabel.ZeroConeT(nx * n), clarabel.NonnegativeConeT(len(bineq))]
+    sol = clarabel.DefaultSolver(sp.csc_matrix(np.triu(P)), q, A, b, cones, default_settings()).solve()
+    assert str(sol.status) == "Solved"
+    return prev + sol.x[iu]
+
+
+@pytest.mark.parametrize("speed", [0.0, 7.0, 25.0, 40.0])
+def test_condensed_prediction_matches_the_model_stepped_tick_by_tick(speed: float) -> None:
+    mpc = LateralMpc(VEH, PARAMS, DT)
+    rng = np.random.default_rng(3)
+    x0 = rng.normal(0.0, [0.3, 0.05, 0.1, 0.5])
+    du = rng.normal(0.0, 0.005, PARAMS.control_horizon)
+    Ad, Bd = bicycle.euler_matrices(VEH, speed, DT, PARAMS)
+    theta, c = mpc.predict(Ad, Bd, x0, 0.03)
+    expected = simulated_outputs(speed, x0, 0.03, du)
+    np.testing.assert_allclose(theta @ du + c, expected, rtol=1e-10, atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "speed, changes",
+    [
+        (20.0, {}),
+        (8.0, {"y_ref": np.linspace(0.0, 1.5, PARAMS.horizon)}),  # a lane change
+        (30.0, {"y_ref": np.full(PARAMS.horizon, 30.0)}),  # slack and rate limit active
+        (25.0, {"steer": 0.495, "psi_ref": np.full(PARAMS.horizon, 0.3)}),  # steer limit
+    ],
+)
+def test_condensed_optimum_equals_the_sparse_form(speed: float, changes: dict) -> None:
+    problem = nominal(speed=speed, **changes)
+    cmd = LateralMpc(VEH, PARAMS, DT).step(problem)
+    assert cmd.ok
+    assert cmd.steer == pytest.approx(sparse_form_steer(speed, problem), abs=1e-6)
+
+
+def test_matrix_powers_by_doubling() -> None:
+    M = np.array([[0.9, 0.1], [-0.2, 1.01]])
+    for n in (0, 1, 2, 5, 35, 64):
+        powers = matrix_powers(M, n)
+        expected = [np.linalg.matrix_power(M, k) for k in range(n + 1)]
+        np.testing.assert_allclose(powers, expected, rtol=1e-12, atol=1e-15)
 
 
 def test_pattern_fixed_across_speeds() -> None:
     mpc = LateralMpc(VEH, PARAMS, DT)
     qp = mpc._qp
-    indices, indptr = qp.A_pattern.indices.copy(), qp.A_pattern.indptr.copy()
+    patterns = [(m.indices.copy(), m.indptr.copy()) for m in (qp.P_pattern, qp.A_pattern)]
     for speed in (3.0, 12.0, 35.0):
         assert mpc.step(nominal(speed=speed)).ok
     assert mpc._qp is qp
-    np.testing.assert_array_equal(qp.A_pattern.indices, indices)
-    np.testing.assert_array_equal(qp.A_pattern.indptr, indptr)
+    for m, (indices, indptr) in zip((qp.P_pattern, qp.A_pattern), patterns, strict=True):
+        np.testing.assert_array_equal(m.indices, indices)
+        np.testing.assert_array_equal(m.indptr, indptr)
 
 
 def test_on_reference_means_no_steering() -> None:

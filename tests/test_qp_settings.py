@@ -1,9 +1,9 @@
-"""The MPC's tuned clarabel settings reproduce the default settings' optimum.
+"""Each QP's tuned clarabel settings reproduce the default settings' optimum.
 
-``tests/data/mpc_qps.npz`` holds 80 lateral-MPC QPs recorded along the paper scenarios
-S1 and S3 (one in 50 controller ticks; same sparsity pattern). Each is solved by a
-fresh solver with ``qp.default_settings`` and by one persistent solver with the MPC's
-``solver_settings`` updated in place, as in a run.
+``tests/data/qps_<owner>.npz`` hold QPs recorded along the paper scenarios S1 and S3
+by ``tools/record_qps.py`` (evenly spaced over the run; one sparsity pattern per file).
+Each is solved by a fresh solver with ``qp.default_settings`` and by one persistent
+solver with the owner's tuned settings, updated in place as in a run.
 """
 
 from pathlib import Path
@@ -13,37 +13,49 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from sumo_apf.control.mpc import solver_settings
+from sumo_apf.control import mpc
 from sumo_apf.qp import PersistentQp, default_settings
 
-DATA = Path(__file__).parent / "data" / "mpc_qps.npz"
+DATA = Path(__file__).parent / "data"
+TUNED = {
+    "LateralMpc": mpc.solver_settings,
+}
+TOLERANCE = 1e-6  # [-] on each entry of the optimum and on the relative objective
 
 
-@pytest.fixture(scope="module")
-def qps():
-    z = np.load(DATA)
+def _load(owner: str):
+    z = np.load(DATA / f"qps_{owner}.npz")
     P = sp.csc_matrix((z["P_data"][0], z["P_indices"], z["P_indptr"]), shape=tuple(z["shape_P"]))
     A = sp.csc_matrix((z["A_data"][0], z["A_indices"], z["A_indptr"]), shape=tuple(z["shape_A"]))
     return P, A, int(z["n_eq"]), z["P_data"], z["A_data"], z["q"], z["b"]
 
 
-def _default_solution(P, A, n_eq, q, b):
-    cones = [clarabel.ZeroConeT(n_eq), clarabel.NonnegativeConeT(A.shape[0] - n_eq)]
-    sol = clarabel.DefaultSolver(P, q, A, b, cones, default_settings()).solve()
-    assert str(sol.status) == "Solved"
-    return np.array(sol.x), sol.obj_val
+def _cones(n_eq: int, m: int) -> list:
+    return [clarabel.ZeroConeT(n_eq)] * bool(n_eq) + [clarabel.NonnegativeConeT(m - n_eq)]
 
 
-def test_tuned_mpc_settings_reproduce_default_optimum(qps):
-    P, A, n_eq, P_data, A_data, q, b = qps
-    assert len(q) >= 50
-    tuned = PersistentQp(P, A, n_eq=n_eq, settings=solver_settings())
+def _objective(P: sp.csc_matrix, q: np.ndarray, x: np.ndarray) -> float:
+    full = P + sp.triu(P, k=1).T  # P holds the upper triangle only
+    return 0.5 * x @ (full @ x) + q @ x
+
+
+def test_every_owner_has_a_recorded_set():
+    assert set(TUNED) <= {p.name[4:-4] for p in DATA.glob("qps_*.npz")}
+
+
+@pytest.mark.parametrize("owner", sorted(TUNED))
+def test_tuned_settings_reproduce_the_default_optimum(owner):
+    P, A, n_eq, P_data, A_data, q, b = _load(owner)
+    assert len(q) >= 2
+    tuned = PersistentQp(P, A, n_eq=n_eq, settings=TUNED[owner]())
     for k in range(len(q)):
         P.data, A.data = P_data[k].copy(), A_data[k].copy()
-        x_ref, obj_ref = _default_solution(P, A, n_eq, q[k], b[k])
+        ref = clarabel.DefaultSolver(P, q[k], A, b[k], _cones(n_eq, A.shape[0]), default_settings())
+        sol = ref.solve()
+        assert str(sol.status) == "Solved"
         res = tuned.solve(q[k], b[k], P_data=P_data[k], A_data=A_data[k])
         assert res.status == "Solved"
-        assert np.max(np.abs(res.x - x_ref)) <= 1e-6, k
-        obj = 0.5 * res.x @ (P @ res.x) + q[k] @ res.x  # P holds the upper triangle only
-        obj += 0.5 * res.x @ (sp.triu(P, k=1).T @ res.x)
-        assert abs(obj - obj_ref) <= 1e-6 * max(1.0, abs(obj_ref)), k
+        x_ref = np.array(sol.x)
+        assert np.max(np.abs(res.x - x_ref)) <= TOLERANCE, (owner, k)
+        obj = _objective(P, q[k], res.x)
+        assert abs(obj - sol.obj_val) <= TOLERANCE * max(1.0, abs(sol.obj_val)), (owner, k)

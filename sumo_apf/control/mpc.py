@@ -1,26 +1,28 @@
 """Lateral MPC of the paper's eqs 28-30 on the Euler-discretised 2-DOF model.
 
-Formulation (sparse, non-condensed). The decision vector is
+Formulation (condensed). The decision vector is z = [Du_0 .. Du_{Nc-1} | eps]: the
+input increments the paper optimises over and one slack eps >= 0. The road-wheel angle
+is delta_k = delta_{-1} + Du_0 + .. + Du_k, held after N_c, so the predicted outputs
+y_k = [psi_k, Y_k] of the steps k = 1..N_p are affine in the increments:
 
-    z = [x_1 .. x_Np | delta_0 .. delta_{Nc-1} | Du_0 .. Du_{Nc-1} | eps]
+    y = Theta Du + c,    c = C A_d^k x_0 (free response) + (effect of holding delta_{-1})
 
-with x_k the predicted 2-DOF state (``bicycle``), delta_k the road-wheel angle, Du_k
-the input increments the paper optimises over, and one slack eps >= 0. Equalities:
+Theta gathers C A_d^m B_d (m = 0..N_p-1) into its Toeplitz structure through index
+arrays computed once; the powers of A_d come from repeated doubling, ~log2 N_p batched
+matrix products, never a loop over the horizon. With the interleaved weights
+W = [q_psi, q_Y, q_psi, ...] the cost
 
-    x_{k+1} = A_d x_k + B_d delta_{min(k, Nc-1)}      (input held after Nc; x_0 given)
-    delta_k - delta_{k-1} - Du_k = 0                   (delta_{-1} = previous command)
+    sum_k q_psi (psi_k - psi_ref,k)^2 + q_Y (Y_k - Y_ref,k)^2 + R sum_k Du_k^2 + rho eps^2
 
-Inequalities: |psi_k - psi_ref,k| <= e_psi + eps, |Y_k - Y_ref,k| <= e_Y + eps,
-|delta_k| <= delta_max, |Du_k| <= delta_rate_max dt, eps >= 0. Cost
+is 1/2 z'Hz + f'z with H = 2 (Theta' W Theta + R I) and 2 rho on eps, f = 2 Theta' W
+(c - y_ref). Rows: |y_k - y_ref,k| <= [e_psi, e_Y] + eps (4 N_p), |delta_k| <=
+delta_max (2 N_c), |Du_k| <= delta_rate_max dt (2 N_c), eps >= 0.
 
-    sum_k q_psi (psi_k - psi_ref,k)^2 + q_Y (Y_k - Y_ref,k)^2 + sum_k R Du_k^2 + rho eps^2
-
-so P is constant and diagonal. Why non-condensed: every matrix is a Kronecker product
-of the horizon structure with the 4x4 model, built once; relinearising at a new speed
-only rewrites the A_d / B_d entries, which are scattered into the CSC data through
-index arrays computed once (no loop over the horizon, no powers of A_d). A condensed
-prototype (N_c + 1 variables, dense output rows) was not faster with clarabel: fewer
-variables, but ~40 % more interior-point iterations.
+Why condensed: it is the same QP as the sparse form with the states as variables
+(``tests/test_mpc.py`` solves both and compares the optimum), with N_c + 1 instead of
+4 N_p + 2 N_c + 1 variables; a clarabel solve takes ~0.14 ms instead of ~0.5 ms.
+H and Theta change with the speed every tick; their patterns (dense blocks, structural
+zeros kept) never do.
 """
 
 from __future__ import annotations
@@ -34,10 +36,10 @@ import scipy.sparse as sp
 
 from sumo_apf.config import LateralMpcParams, VehicleParams
 from sumo_apf.control import bicycle
-from sumo_apf.control.bicycle import IDX_PSI, IDX_Y, INPUT_PATTERN, N_STATES, STATE_PATTERN
+from sumo_apf.control.bicycle import IDX_PSI, IDX_Y
 from sumo_apf.qp import PersistentQp, QpResult, default_settings
 
-NX = N_STATES
+_OUTPUTS = [IDX_PSI, IDX_Y]  # rows of C: the outputs [psi, Y] of the state
 
 
 def solver_settings() -> clarabel.DefaultSettings:
@@ -99,96 +101,45 @@ class LateralMpc:
 
         npred, nc = params.horizon, params.control_horizon
         self.n_pred, self.n_ctrl = npred, nc
-        # Column offsets of the blocks of z: states at 0, delta at _id, then Du, eps.
-        self._id = NX * npred
-        nz = self._id + 2 * nc + 1
+        n_out = 2 * npred  # rows of y = [psi_1, Y_1, psi_2, Y_2, ...]
+        self._n_out = n_out
 
-        # ---- cost: constant diagonal P (QP form 1/2 z'Pz + q'z, hence the factor 2).
-        q_state = np.zeros(NX)
-        q_state[IDX_PSI] = params.q_heading
-        q_state[IDX_Y] = params.q_lateral
-        p_diag = np.concatenate(
-            [
-                np.tile(2.0 * q_state, npred),
-                np.zeros(nc),
-                np.full(nc, 2.0 * params.r_steer_rate),
-                [2.0 * params.slack_weight],
-            ]
+        # Toeplitz gather: x_k (k = 1..Np) answers delta_j (j < Nc-1) through
+        # A^(k-1-j) B (nothing while k-1-j < 0), the held delta_{Nc-1} through
+        # sum_{m <= k-Nc} A^m B.
+        k = np.arange(1, npred + 1)
+        self._lag = k[:, None] - 1 - np.arange(nc - 1)[None, :]
+        self._held = k - nc
+        self._lower = np.tril(np.ones((nc, nc)))  # delta = delta_{-1} + lower @ Du
+        self._weights = np.tile([params.q_heading, params.q_lateral], npred)
+        self._tol = np.tile([params.max_heading_error, params.max_lateral_error], npred)
+
+        # Dense templates of H and A: constant entries set, ones where Theta goes.
+        H = np.ones((nc + 1, nc + 1))
+        H[:nc, nc] = H[nc, :nc] = 0.0  # eps is decoupled
+        self._H = np.zeros_like(H)
+        self._H[nc, nc] = 2.0 * params.slack_weight
+        A = np.zeros((2 * n_out + 4 * nc + 1, nc + 1))
+        A[:n_out, :nc] = 1.0
+        A[n_out : 2 * n_out, :nc] = 1.0
+        A[: 2 * n_out, nc] = -1.0
+        boxes = np.vstack([self._lower, -self._lower, np.eye(nc), -np.eye(nc)])
+        A[2 * n_out : 2 * n_out + 4 * nc, :nc] = boxes
+        A[-1, nc] = -1.0
+        self._A = A.copy()
+        self._qp = PersistentQp(
+            sp.csc_matrix(H), sp.csc_matrix(A), n_eq=0, settings=solver_settings()
         )
-        P = sp.diags(p_diag, format="csc")
-
-        # ---- equality rows: dynamics (NX * Np rows) then increments (Nc rows).
-        # Pattern matrices carry ones at every entry A_d / B_d may occupy, so the
-        # structure never depends on the values at construction.
-        shift = sp.eye(npred, npred, k=-1, format="csr")  # x_{k-1} feeds row k
-        hold = sp.csr_matrix(
-            (np.ones(npred), (np.arange(npred), np.minimum(np.arange(npred), nc - 1))),
-            shape=(npred, nc),
-        )  # delta_{min(k, Nc-1)} feeds the step from x_k to x_{k+1}
-        eq_x = sp.eye(NX * npred) - sp.kron(shift, STATE_PATTERN.astype(float))
-        eq_d = -sp.kron(hold, INPUT_PATTERN.astype(float))
-        diff = sp.eye(nc) - sp.eye(nc, k=-1)
-        rows_dyn = sp.hstack([eq_x, eq_d, sp.csr_matrix((NX * npred, nc + 1))])
-        rows_inc = sp.hstack(
-            [sp.csr_matrix((nc, NX * npred)), diff, -sp.eye(nc), sp.csr_matrix((nc, 1))]
-        )
-
-        # ---- inequality rows: soft output bounds, input and increment boxes, eps >= 0.
-        sel = np.zeros((2, NX))
-        sel[0, IDX_PSI] = 1.0
-        sel[1, IDX_Y] = 1.0
-        out = sp.kron(sp.eye(npred), sel)  # (2 Np, NX Np): [psi_k, Y_k] per step
-        eps_col = -np.ones((2 * npred, 1))
-        z_d = sp.csr_matrix((2 * npred, 2 * nc))
-        rows_out = sp.vstack([sp.hstack([out, z_d, eps_col]), sp.hstack([-out, z_d, eps_col])])
-        z_x = sp.csr_matrix((nc, NX * npred))
-        z_c = sp.csr_matrix((nc, nc))
-        z_e = sp.csr_matrix((nc, 1))
-        eye_c = sp.eye(nc)
-        rows_box = sp.vstack(
-            [
-                sp.hstack([z_x, eye_c, z_c, z_e]),
-                sp.hstack([z_x, -eye_c, z_c, z_e]),
-                sp.hstack([z_x, z_c, eye_c, z_e]),
-                sp.hstack([z_x, z_c, -eye_c, z_e]),
-            ]
-        )
-        row_eps = sp.csr_matrix(([-1.0], ([0], [nz - 1])), shape=(1, nz))
-        A = sp.vstack([rows_dyn, rows_inc, rows_out, rows_box, row_eps], format="csc")
-        self._n_eq = NX * npred + nc
-        self._n_out = 4 * npred
-
-        self._qp = PersistentQp(P, A, n_eq=self._n_eq, settings=solver_settings())
-        # The default settings' solver, built on the first tick the fast one fails.
-        self._robust_args = (P, A)
+        self._robust_args = (sp.csc_matrix(H), sp.csc_matrix(A))
         self._robust: PersistentQp | None = None
-        self._A_data = self._qp.A_pattern.data.copy()
+        self._P_at = _entries(self._qp.P_pattern)
+        self._A_at = _entries(self._qp.A_pattern)
 
-        # ---- index maps into A's CSC data for the entries -A_d (steps 1..Np-1) and
-        # -B_d (steps 0..Np-1), in the order np.tile(values, n_steps) produces.
-        ai, aj = np.nonzero(STATE_PATTERN)
-        bi, _ = np.nonzero(INPUT_PATTERN)
-        k_a = np.arange(1, npred)[:, None]  # dynamics row block k uses x_{k-1}
-        self._ad_flat = np.flatnonzero(STATE_PATTERN.ravel())
-        self._pos_ad = _positions(
-            self._qp.A_pattern, (NX * k_a + ai).ravel(), (NX * (k_a - 1) + aj).ravel()
-        )
-        k_b = np.arange(npred)[:, None]
-        self._bd_rows = bi
-        self._pos_bd = _positions(
-            self._qp.A_pattern,
-            (NX * k_b + bi).ravel(),
-            (self._id + np.minimum(k_b, nc - 1) + 0 * bi).ravel(),
-        )
-
-        # ---- the constant parts of q and b.
-        self._q = np.zeros(nz)
-        self._b = np.zeros(self._qp.m)
-        o = self._n_eq + self._n_out
+        # ---- the constant part of b: delta and Du boxes (delta's shifted by u_{-1})
+        self._b = np.zeros(A.shape[0])
+        o = 2 * n_out
         self._b[o : o + 2 * nc] = vehicle.max_steer
         self._b[o + 2 * nc : o + 4 * nc] = self._rate_step  # last row: -eps <= 0
-        self._q_psi_pos = NX * np.arange(npred) + IDX_PSI
-        self._q_y_pos = NX * np.arange(npred) + IDX_Y
 
     # ------------------------------------------------------------------ public API
 
@@ -211,12 +162,13 @@ class LateralMpc:
         prev = min(max(problem.steer, -self.vehicle.max_steer), self.vehicle.max_steer)
 
         Ad, Bd = bicycle.euler_matrices(self.vehicle, problem.speed, self.dt, self.params)
-        A_data, q, b = self._fill(Ad, Bd, x0, prev, y_ref, psi_ref)
-        res = self._qp.solve(q, b, A_data=A_data)
+        ref = np.column_stack([psi_ref, y_ref]).ravel()
+        P_data, A_data, q, b = self._fill(Ad, Bd, x0, prev, ref)
+        res = self._qp.solve(q, b, P_data=P_data, A_data=A_data)
         if not res.ok and res.status != "NonFinite":
             if self._robust is None:
-                self._robust = PersistentQp(*self._robust_args, n_eq=self._n_eq)
-            retry = self._robust.solve(q, b, A_data=A_data)
+                self._robust = PersistentQp(*self._robust_args)
+            retry = self._robust.solve(q, b, P_data=P_data, A_data=A_data)
             res = QpResult(
                 retry.x, retry.status, res.solve_time + retry.solve_time,
                 res.iterations + retry.iterations,
@@ -224,44 +176,59 @@ class LateralMpc:
         if not res.ok:
             return self._fallback(problem.steer, res.status, res.solve_time, res.iterations)
 
-        cmd = float(res.x[self._id])
+        cmd = prev + float(res.x[0])  # delta_0 = delta_{-1} + Du_0
         cmd = min(max(cmd, prev - self._rate_step), prev + self._rate_step)
         cmd = min(max(cmd, -self.vehicle.max_steer), self.vehicle.max_steer)
         self._last_steer = cmd
         return LateralCommand(cmd, res.status, res.solve_time, res.iterations, True)
 
+    def predict(
+        self, Ad: np.ndarray, Bd: np.ndarray, x0: np.ndarray, prev: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(Theta (2 N_p, N_c), c (2 N_p,)): outputs [psi_1, Y_1, psi_2, ...] = Theta Du + c
+        for the model (Ad, Bd) from x0 with u_{-1} = ``prev``."""
+        nc = self.n_ctrl
+        powers = matrix_powers(Ad, self.n_pred)  # A^0 .. A^Np
+        pulse = (powers[:-1] @ Bd)[:, _OUTPUTS, 0]  # (Np, 2): C A^m B
+        theta_delta = np.zeros((self.n_pred, 2, nc))
+        lag = self._lag
+        theta_delta[:, :, :-1] = np.where(
+            (lag >= 0)[:, None, :], pulse[np.maximum(lag, 0)].transpose(0, 2, 1), 0.0
+        )
+        held = self._held
+        theta_delta[:, :, -1] = np.where(
+            (held >= 0)[:, None], np.cumsum(pulse, axis=0)[np.maximum(held, 0)], 0.0
+        )
+        theta_delta = theta_delta.reshape(self._n_out, nc)
+        free = (powers[1:] @ x0)[:, _OUTPUTS].ravel()
+        return theta_delta @ self._lower, free + theta_delta.sum(axis=1) * prev
+
     # ---------------------------------------------------------------- internals
 
     def _fill(
-        self,
-        Ad: np.ndarray,
-        Bd: np.ndarray,
-        x0: np.ndarray,
-        prev: float,
-        y_ref: np.ndarray,
-        psi_ref: np.ndarray,
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """New (A data, q, b) for the linearisation (Ad, Bd), state x0 and reference."""
-        p = self.params
-        A_data = self._A_data.copy()
-        A_data[self._pos_ad] = np.tile(-Ad.ravel()[self._ad_flat], self.n_pred - 1)
-        A_data[self._pos_bd] = np.tile(-Bd[self._bd_rows, 0], self.n_pred)
+        self, Ad: np.ndarray, Bd: np.ndarray, x0: np.ndarray, prev: float, ref: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """New (P data, A data, q, b) for the linearisation (Ad, Bd), state x0, the
+        previous command and the interleaved reference ``ref``."""
+        nc, n_out = self.n_ctrl, self._n_out
+        theta, c = self.predict(Ad, Bd, x0, prev)
+        weighted = theta.T * self._weights  # Theta' W
+        H = self._H
+        H[:nc, :nc] = 2.0 * (weighted @ theta)
+        H[:nc, :nc] += 2.0 * self.params.r_steer_rate * np.eye(nc)
+        A = self._A
+        A[:n_out, :nc] = theta
+        A[n_out : 2 * n_out, :nc] = -theta
 
-        q = self._q.copy()
-        q[self._q_psi_pos] = -2.0 * p.q_heading * psi_ref
-        q[self._q_y_pos] = -2.0 * p.q_lateral * y_ref
-
+        q = np.zeros(nc + 1)
+        q[:nc] = 2.0 * (weighted @ (c - ref))
         b = self._b.copy()
-        b[:NX] = Ad @ x0
-        b[NX * self.n_pred] = prev  # delta_0 - Du_0 = delta_{-1}
-        o = self._n_eq
-        n = self.n_pred
-        # rows_out: [psi_k; Y_k] interleaved per step, upper then lower bounds.
-        ref = np.column_stack([psi_ref, y_ref]).ravel()
-        tol = np.tile([p.max_heading_error, p.max_lateral_error], n)
-        b[o : o + 2 * n] = ref + tol
-        b[o + 2 * n : o + 4 * n] = -ref + tol
-        return A_data, q, b
+        b[:n_out] = ref + self._tol - c
+        b[n_out : 2 * n_out] = self._tol - ref + c
+        o = 2 * n_out
+        b[o : o + nc] -= prev  # prev + lower Du <= delta_max
+        b[o + nc : o + 2 * nc] += prev  # -(prev + lower Du) <= delta_max
+        return H[self._P_at], A[self._A_at], q, b
 
     def _fallback(
         self, previous: float, status: str, solve_time: float, iterations: int = 0
@@ -274,19 +241,23 @@ class LateralMpc:
         return LateralCommand(held, status, solve_time, iterations, False)
 
 
-def _positions(pattern: sp.csc_matrix, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
-    """Positions in ``pattern.data`` of (rows[i], cols[i]), vectorised over entries.
+def matrix_powers(M: np.ndarray, n: int) -> np.ndarray:
+    """(n + 1, k, k) stack of M^0 .. M^n by doubling: M^(m+1..2m) = M^(1..m) M^m, so
+    ceil(log2 n) batched products instead of n sequential ones."""
+    out = np.empty((n + 1,) + M.shape)
+    out[0] = np.eye(M.shape[0])
+    if n >= 1:
+        out[1] = M
+    m = 1
+    while m < n:
+        k = min(m, n - m)
+        out[m + 1 : m + 1 + k] = out[1 : 1 + k] @ out[m]
+        m += k
+    return out
 
-    CSC data with sorted indices are ordered by (col, row), so each entry's position is
-    a binary search on the flattened key col * n_rows + row.
-    """
-    if not pattern.has_sorted_indices:
-        raise ValueError("the pattern's indices must be sorted")
-    n_rows = pattern.shape[0]
-    col_of = np.repeat(np.arange(pattern.shape[1]), np.diff(pattern.indptr))
-    keys = col_of.astype(np.int64) * n_rows + pattern.indices
-    want = np.asarray(cols, dtype=np.int64) * n_rows + np.asarray(rows, dtype=np.int64)
-    pos = np.searchsorted(keys, want)
-    if np.any(pos >= keys.size) or np.any(keys[np.minimum(pos, keys.size - 1)] != want):
-        raise ValueError("an entry is not in the sparsity pattern")
-    return pos
+
+def _entries(pattern: sp.csc_matrix) -> tuple[np.ndarray, np.ndarray]:
+    """(rows, cols) of ``pattern.data``'s entries, to gather new values from a dense
+    matrix in CSC order: ``dense[rows, cols]``."""
+    cols = np.repeat(np.arange(pattern.shape[1]), np.diff(pattern.indptr))
+    return pattern.indices.copy(), cols

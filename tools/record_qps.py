@@ -1,0 +1,82 @@
+"""Record the project's own QPs along the paper scenarios, for tests/test_qp_settings.py.
+
+    python tools/record_qps.py            # writes tests/data/qps_<Owner>.npz
+
+Runs S1 and S3 with the paper's planner and keeps solves of each
+persistent QP (at most ``--keep``, evenly spaced), by the class or function that owns it (the lateral MPC, the car-following MPC, the
+lane-change speed QP): pattern, P and A data, q and b. Re-run it whenever a QP's
+formulation changes; the test then checks the tuned clarabel settings against the
+defaults on the new set.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+from sumo_apf import qp
+from sumo_apf.cosim import RunRequest, run
+from sumo_apf.scenario import load_scenario, write_sumo_files
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENARIOS = ("paper_s1", "paper_s3")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--keep", type=int, default=60, help="QPs kept per owner, evenly spaced")
+    ap.add_argument("--out", type=Path, default=ROOT / "tests" / "data")
+    args = ap.parse_args()
+
+    owners: dict[int, str] = {}
+    seen: dict[str, int] = defaultdict(int)
+    kept: dict[str, list] = defaultdict(list)
+    init, solve = qp.PersistentQp.__init__, qp.PersistentQp.solve
+
+    def recording_init(self, *a, **kw):
+        init(self, *a, **kw)
+        caller = sys._getframe(1)  # the object (or function) building this QP
+        owner = caller.f_locals.get("self")
+        owners[id(self)] = type(owner).__name__ if owner is not None else caller.f_code.co_name
+
+    def recording_solve(self, q, b, P_data=None, A_data=None):
+        name = owners[id(self)]
+        P = self.P_pattern.data if P_data is None else P_data
+        A = self.A_pattern.data if A_data is None else A_data
+        kept[name].append((self, np.array(P), np.array(A), np.array(q), np.array(b)))
+        seen[name] += 1
+        return solve(self, q, b, P_data, A_data)
+
+    qp.PersistentQp.__init__, qp.PersistentQp.solve = recording_init, recording_solve
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in SCENARIOS:
+            sc = load_scenario(ROOT / "scenarios" / f"{name}.toml")
+            folder = Path(tmp) / name
+            run(RunRequest(sumocfg=write_sumo_files(sc, folder / "scenario"), out_dir=folder,
+                           end=sc.end, seed=sc.seed, config=sc.config,
+                           scripted=sc.obstacles))  # fmt: skip
+
+    for name, rows in kept.items():
+        first = rows[0][0]
+        # one pattern per file: the QPs of the first instance's shape
+        rows = [r for r in rows if (r[0].n, r[0].m) == (first.n, first.m)]
+        rows = [rows[i] for i in np.unique(np.linspace(0, len(rows) - 1, args.keep).astype(int))]
+        path = args.out / f"qps_{name}.npz"
+        np.savez_compressed(
+            path,
+            P_indptr=first.P_pattern.indptr, P_indices=first.P_pattern.indices,
+            A_indptr=first.A_pattern.indptr, A_indices=first.A_pattern.indices,
+            shape_P=first.P_pattern.shape, shape_A=first.A_pattern.shape, n_eq=first.n_eq,
+            P_data=np.stack([r[1] for r in rows]), A_data=np.stack([r[2] for r in rows]),
+            q=np.stack([r[3] for r in rows]), b=np.stack([r[4] for r in rows]),
+        )  # fmt: skip
+        print(f"{path.relative_to(ROOT)}: {len(rows)} QPs of {seen[name]} solves")
+
+
+if __name__ == "__main__":
+    main()
