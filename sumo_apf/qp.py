@@ -122,3 +122,10 @@ def csc_data_index(pattern: sp.csc_matrix, rows: np.ndarray, cols: np.ndarray) -
             raise ValueError(f"entry ({r}, {c}) is not in the sparsity pattern")
         out.flat[i] = start + hit[0]
     return out
+
+
+def csc_entries(pattern: sp.csc_matrix) -> tuple[np.ndarray, np.ndarray]:
+    """(rows, cols) of ``pattern.data``'s entries: ``dense[rows, cols]`` gathers new
+    values from a dense matrix in the pattern's CSC order."""
+    cols = np.repeat(np.arange(pattern.shape[1]), np.diff(pattern.indptr))
+    return pattern.indices.copy(), cols

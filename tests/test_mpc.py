@@ -22,7 +22,7 @@ from hypothesis import strategies as st
 
 from sumo_apf.config import LateralMpcParams, VehicleParams
 from sumo_apf.control import bicycle
-from sumo_apf.control.mpc import LateralMpc, LateralProblem, matrix_powers
+from sumo_apf.control.mpc import LateralMpc, LateralProblem
 from sumo_apf.qp import default_settings
 
 VEH = VehicleParams()
@@ -368,14 +368,6 @@ def test_condensed_optimum_equals_the_sparse_form(speed: float, changes: dict) -
     cmd = LateralMpc(VEH, PARAMS, DT).step(problem)
     assert cmd.ok
     assert cmd.steer == pytest.approx(sparse_form_steer(speed, problem), abs=1e-6)
-
-
-def test_matrix_powers_by_doubling() -> None:
-    M = np.array([[0.9, 0.1], [-0.2, 1.01]])
-    for n in (0, 1, 2, 5, 35, 64):
-        powers = matrix_powers(M, n)
-        expected = [np.linalg.matrix_power(M, k) for k in range(n + 1)]
-        np.testing.assert_allclose(powers, expected, rtol=1e-12, atol=1e-15)
 
 
 def test_pattern_fixed_across_speeds() -> None:

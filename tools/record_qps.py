@@ -25,6 +25,8 @@ from sumo_apf.scenario import load_scenario, write_sumo_files
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ("paper_s1", "paper_s3")
+# owners whose tuned settings tests/test_qp_settings.py checks
+owners_kept = ("LateralMpc",)
 
 
 def main() -> None:
@@ -62,6 +64,8 @@ def main() -> None:
                            scripted=sc.obstacles))  # fmt: skip
 
     for name, rows in kept.items():
+        if name not in owners_kept:
+            continue
         first = rows[0][0]
         # one pattern per file: the QPs of the first instance's shape
         rows = [r for r in rows if (r[0].n, r[0].m) == (first.n, first.m)]

@@ -7,9 +7,9 @@ y_k = [psi_k, Y_k] of the steps k = 1..N_p are affine in the increments:
 
     y = Theta Du + c,    c = C A_d^k x_0 (free response) + (effect of holding delta_{-1})
 
-Theta gathers C A_d^m B_d (m = 0..N_p-1) into its Toeplitz structure through index
-arrays computed once; the powers of A_d come from repeated doubling, ~log2 N_p batched
-matrix products, never a loop over the horizon. With the interleaved weights
+Theta gathers C A_d^m B_d (m = 0..N_p-1) into its Toeplitz structure
+(``prediction.held_input_response``); the powers of A_d come from repeated doubling,
+~log2 N_p batched matrix products, never a loop over the horizon. With the interleaved weights
 W = [q_psi, q_Y, q_psi, ...] the cost
 
     sum_k q_psi (psi_k - psi_ref,k)^2 + q_Y (Y_k - Y_ref,k)^2 + R sum_k Du_k^2 + rho eps^2
@@ -37,7 +37,8 @@ import scipy.sparse as sp
 from sumo_apf.config import LateralMpcParams, VehicleParams
 from sumo_apf.control import bicycle
 from sumo_apf.control.bicycle import IDX_PSI, IDX_Y
-from sumo_apf.qp import PersistentQp, QpResult, default_settings
+from sumo_apf.prediction import held_input_response, matrix_powers
+from sumo_apf.qp import PersistentQp, QpResult, csc_entries, default_settings
 
 _OUTPUTS = [IDX_PSI, IDX_Y]  # rows of C: the outputs [psi, Y] of the state
 
@@ -104,12 +105,6 @@ class LateralMpc:
         n_out = 2 * npred  # rows of y = [psi_1, Y_1, psi_2, Y_2, ...]
         self._n_out = n_out
 
-        # Toeplitz gather: x_k (k = 1..Np) answers delta_j (j < Nc-1) through
-        # A^(k-1-j) B (nothing while k-1-j < 0), the held delta_{Nc-1} through
-        # sum_{m <= k-Nc} A^m B.
-        k = np.arange(1, npred + 1)
-        self._lag = k[:, None] - 1 - np.arange(nc - 1)[None, :]
-        self._held = k - nc
         self._lower = np.tril(np.ones((nc, nc)))  # delta = delta_{-1} + lower @ Du
         self._weights = np.tile([params.q_heading, params.q_lateral], npred)
         self._tol = np.tile([params.max_heading_error, params.max_lateral_error], npred)
@@ -132,8 +127,8 @@ class LateralMpc:
         )
         self._robust_args = (sp.csc_matrix(H), sp.csc_matrix(A))
         self._robust: PersistentQp | None = None
-        self._P_at = _entries(self._qp.P_pattern)
-        self._A_at = _entries(self._qp.A_pattern)
+        self._P_at = csc_entries(self._qp.P_pattern)
+        self._A_at = csc_entries(self._qp.A_pattern)
 
         # ---- the constant part of b: delta and Du boxes (delta's shifted by u_{-1})
         self._b = np.zeros(A.shape[0])
@@ -187,19 +182,9 @@ class LateralMpc:
     ) -> tuple[np.ndarray, np.ndarray]:
         """(Theta (2 N_p, N_c), c (2 N_p,)): outputs [psi_1, Y_1, psi_2, ...] = Theta Du + c
         for the model (Ad, Bd) from x0 with u_{-1} = ``prev``."""
-        nc = self.n_ctrl
         powers = matrix_powers(Ad, self.n_pred)  # A^0 .. A^Np
-        pulse = (powers[:-1] @ Bd)[:, _OUTPUTS, 0]  # (Np, 2): C A^m B
-        theta_delta = np.zeros((self.n_pred, 2, nc))
-        lag = self._lag
-        theta_delta[:, :, :-1] = np.where(
-            (lag >= 0)[:, None, :], pulse[np.maximum(lag, 0)].transpose(0, 2, 1), 0.0
-        )
-        held = self._held
-        theta_delta[:, :, -1] = np.where(
-            (held >= 0)[:, None], np.cumsum(pulse, axis=0)[np.maximum(held, 0)], 0.0
-        )
-        theta_delta = theta_delta.reshape(self._n_out, nc)
+        pulse = (powers[:-1] @ Bd)[:, _OUTPUTS, :]  # (Np, 2, 1): C A^m B
+        theta_delta = held_input_response(pulse, self.n_ctrl).reshape(self._n_out, self.n_ctrl)
         free = (powers[1:] @ x0)[:, _OUTPUTS].ravel()
         return theta_delta @ self._lower, free + theta_delta.sum(axis=1) * prev
 
@@ -239,25 +224,3 @@ class LateralMpc:
         held = min(max(held, -self.vehicle.max_steer), self.vehicle.max_steer)
         self._last_steer = held
         return LateralCommand(held, status, solve_time, iterations, False)
-
-
-def matrix_powers(M: np.ndarray, n: int) -> np.ndarray:
-    """(n + 1, k, k) stack of M^0 .. M^n by doubling: M^(m+1..2m) = M^(1..m) M^m, so
-    ceil(log2 n) batched products instead of n sequential ones."""
-    out = np.empty((n + 1,) + M.shape)
-    out[0] = np.eye(M.shape[0])
-    if n >= 1:
-        out[1] = M
-    m = 1
-    while m < n:
-        k = min(m, n - m)
-        out[m + 1 : m + 1 + k] = out[1 : 1 + k] @ out[m]
-        m += k
-    return out
-
-
-def _entries(pattern: sp.csc_matrix) -> tuple[np.ndarray, np.ndarray]:
-    """(rows, cols) of ``pattern.data``'s entries, to gather new values from a dense
-    matrix in CSC order: ``dense[rows, cols]``."""
-    cols = np.repeat(np.arange(pattern.shape[1]), np.diff(pattern.indptr))
-    return pattern.indices.copy(), cols
