@@ -25,25 +25,28 @@ def matrix_powers(M: np.ndarray, n: int) -> np.ndarray:
     return out
 
 
+def held_input_map(n: int, n_moves: int) -> np.ndarray:
+    """(N, n_moves, N) 0/1 map T from the pulse response to the response to held moves:
+    the outputs at step k answer move j through sum_m T[k-1, j, m] pulse[m].
+
+    The output at step k answers move j < n_moves - 1 through pulse[k - 1 - j] (nothing
+    before it) and the last move, held to the end of the horizon, through pulse[0] +
+    .. + pulse[k - n_moves]. Constant for a horizon: build it once, then each new
+    model costs one matrix product.
+    """
+    k = np.arange(1, n + 1)[:, None, None]
+    j = np.arange(n_moves)[None, :, None]
+    m = np.arange(n)[None, None, :]
+    last = j == n_moves - 1
+    return np.where(last, m <= k - n_moves, m == k - 1 - j).astype(float)
+
+
 def held_input_response(pulse: np.ndarray, n_moves: int) -> np.ndarray:
     """(N, r, n_moves * p) response of the outputs at steps 1..N to each of ``n_moves``
-    moves of a p-dimensional input, the last one held to the end of the horizon.
-
-    ``pulse`` (N, r, p) is the pulse response, pulse[m] = C A^m B. The output at step
-    k answers move j < n_moves - 1 through pulse[k - 1 - j] (nothing before it) and
-    the held last move through pulse[0] + .. + pulse[k - n_moves]. Columns are ordered
-    move by move, so with n_moves = N and B = I this is the map of a disturbance
-    sequence w_0 .. w_{N-1}, flattened row by row.
+    moves of a p-dimensional input (``held_input_map``), from the pulse response
+    ``pulse`` (N, r, p), pulse[m] = C A^m B. Columns are ordered move by move, so with
+    n_moves = N and B = I this maps a disturbance sequence w_0 .. w_{N-1}, flattened.
     """
     n, r, p = pulse.shape
-    k = np.arange(1, n + 1)
-    out = np.zeros((n, r, n_moves, p))
-    lag = k[:, None] - 1 - np.arange(n_moves - 1)[None, :]  # (N, n_moves - 1)
-    out[:, :, :-1, :] = np.where(
-        (lag >= 0)[:, None, :, None], pulse[np.maximum(lag, 0)].transpose(0, 2, 1, 3), 0.0
-    )
-    held = k - n_moves
-    out[:, :, -1, :] = np.where(
-        (held >= 0)[:, None, None], np.cumsum(pulse, axis=0)[np.maximum(held, 0)], 0.0
-    )
+    out = np.einsum("kjm,mrp->krjp", held_input_map(n, n_moves), pulse)
     return out.reshape(n, r, n_moves * p)

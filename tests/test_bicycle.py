@@ -105,3 +105,12 @@ def test_patterns_cover_every_entry() -> None:
         Ad, Bd = bicycle.euler_matrices(VEH, speed, 0.02, MPC)
         assert np.all(Ad[~bicycle.STATE_PATTERN] == 0)
         assert np.all(Bd[~bicycle.INPUT_PATTERN] == 0)
+
+
+@given(speed=st.floats(min_value=-5.0, max_value=60.0), dt=st.floats(min_value=1e-3, max_value=0.1))
+@settings(deadline=None, max_examples=40)
+def test_euler_entries_equal_identity_plus_dt_times_continuous(speed: float, dt: float) -> None:
+    A, B = bicycle.continuous_matrices(VEH, speed, MPC)
+    Ad, Bd = bicycle.euler_matrices(VEH, speed, dt, MPC)
+    np.testing.assert_allclose(Ad, np.eye(4) + dt * A, rtol=1e-14, atol=1e-15)
+    np.testing.assert_allclose(Bd, dt * B, rtol=1e-14, atol=1e-15)

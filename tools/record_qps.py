@@ -26,7 +26,7 @@ from sumo_apf.scenario import load_scenario, write_sumo_files
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ("paper_s1", "paper_s3")
 # owners whose tuned settings tests/test_qp_settings.py checks
-owners_kept = ("LateralMpc",)
+KEPT_OWNERS = ("LateralMpc",)
 
 
 def main() -> None:
@@ -64,7 +64,7 @@ def main() -> None:
                            scripted=sc.obstacles))  # fmt: skip
 
     for name, rows in kept.items():
-        if name not in owners_kept:
+        if name not in KEPT_OWNERS:
             continue
         first = rows[0][0]
         # one pattern per file: the QPs of the first instance's shape

@@ -37,16 +37,19 @@ STATE_PATTERN = np.array(
 INPUT_PATTERN = np.array([[1], [0], [1], [0]], dtype=bool)
 
 
+_DEFAULT_MPC = LateralMpcParams()
+
+
 def model_speed(speed: float, params: LateralMpcParams) -> float:
     """[m/s] the speed the model is linearised at: ``speed`` floored at ``min_speed``."""
-    return float(np.maximum(speed, params.min_speed))  # np.maximum keeps NaN visible
+    return speed if speed != speed else max(float(speed), params.min_speed)  # NaN stays NaN
 
 
 def continuous_matrices(
     vehicle: VehicleParams, speed: float, params: LateralMpcParams | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """Continuous (A (4, 4), B (4, 1)) of x' = A x + B delta at speed ``speed`` [m/s]."""
-    u = model_speed(speed, params or LateralMpcParams())
+    u = model_speed(speed, params or _DEFAULT_MPC)
     m, iz = vehicle.mass, vehicle.yaw_inertia
     lf, lr = vehicle.lf, vehicle.lr
     cf, cr = vehicle.cornering_stiffness_front, vehicle.cornering_stiffness_rear
@@ -65,9 +68,26 @@ def continuous_matrices(
 def euler_matrices(
     vehicle: VehicleParams, speed: float, dt: float, params: LateralMpcParams | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Forward-Euler (A_d = I + dt A, B_d = dt B) for a step ``dt`` [s] (paper Sec 3.2)."""
-    A, B = continuous_matrices(vehicle, speed, params)
-    return np.eye(N_STATES) + dt * A, dt * B
+    """Forward-Euler (A_d = I + dt A, B_d = dt B) for a step ``dt`` [s] (paper Sec 3.2).
+
+    Entry by entry in floats (the MPC calls this every tick); equal to
+    ``I + dt * continuous_matrices(...)`` (tests/test_bicycle.py).
+    """
+    u = model_speed(speed, params or _DEFAULT_MPC)
+    m, iz = vehicle.mass, vehicle.yaw_inertia
+    lf, lr = vehicle.lf, vehicle.lr
+    cf, cr = vehicle.cornering_stiffness_front, vehicle.cornering_stiffness_rear
+    h = dt
+    Ad = np.array(
+        [
+            [1.0 - h * (cf + cr) / (m * u), 0.0, h * ((lr * cr - lf * cf) / (m * u) - u), 0.0],
+            [0.0, 1.0, h, 0.0],
+            [h * (lr * cr - lf * cf) / (iz * u), 0.0, 1.0 - h * (lf * lf * cf + lr * lr * cr) / (iz * u), 0.0],
+            [h, h * u, 0.0, 1.0],
+        ]
+    )  # fmt: skip
+    Bd = np.array([[h * cf / m], [0.0], [h * lf * cf / iz], [0.0]])
+    return Ad, Bd
 
 
 def understeer_gradient(vehicle: VehicleParams) -> float:

@@ -8,7 +8,7 @@ y_k = [psi_k, Y_k] of the steps k = 1..N_p are affine in the increments:
     y = Theta Du + c,    c = C A_d^k x_0 (free response) + (effect of holding delta_{-1})
 
 Theta gathers C A_d^m B_d (m = 0..N_p-1) into its Toeplitz structure
-(``prediction.held_input_response``); the powers of A_d come from repeated doubling,
+(``prediction.held_input_map``, one product); the powers of A_d come from repeated doubling,
 ~log2 N_p batched matrix products, never a loop over the horizon. With the interleaved weights
 W = [q_psi, q_Y, q_psi, ...] the cost
 
@@ -37,7 +37,7 @@ import scipy.sparse as sp
 from sumo_apf.config import LateralMpcParams, VehicleParams
 from sumo_apf.control import bicycle
 from sumo_apf.control.bicycle import IDX_PSI, IDX_Y
-from sumo_apf.prediction import held_input_response, matrix_powers
+from sumo_apf.prediction import held_input_map, matrix_powers
 from sumo_apf.qp import PersistentQp, QpResult, csc_entries, default_settings
 
 _OUTPUTS = [IDX_PSI, IDX_Y]  # rows of C: the outputs [psi, Y] of the state
@@ -106,6 +106,12 @@ class LateralMpc:
         self._n_out = n_out
 
         self._lower = np.tril(np.ones((nc, nc)))  # delta = delta_{-1} + lower @ Du
+        # pulse response -> [the outputs' response to each Du (step-major); to delta_{-1}]
+        held = held_input_map(npred, nc)  # (Np, Nc, Np): response to each delta_j
+        self._pulse_map = np.vstack(
+            [np.einsum("kjm,ji->kim", held, self._lower).reshape(npred * nc, npred),
+             held.sum(axis=1)]
+        )  # fmt: skip
         self._weights = np.tile([params.q_heading, params.q_lateral], npred)
         self._tol = np.tile([params.max_heading_error, params.max_lateral_error], npred)
 
@@ -183,10 +189,12 @@ class LateralMpc:
         """(Theta (2 N_p, N_c), c (2 N_p,)): outputs [psi_1, Y_1, psi_2, ...] = Theta Du + c
         for the model (Ad, Bd) from x0 with u_{-1} = ``prev``."""
         powers = matrix_powers(Ad, self.n_pred)  # A^0 .. A^Np
-        pulse = (powers[:-1] @ Bd)[:, _OUTPUTS, :]  # (Np, 2, 1): C A^m B
-        theta_delta = held_input_response(pulse, self.n_ctrl).reshape(self._n_out, self.n_ctrl)
+        pulse = (powers[:-1] @ Bd)[:, _OUTPUTS, 0]  # (Np, 2): C A^m B
+        n, nc = self.n_pred, self.n_ctrl
+        response = self._pulse_map @ pulse  # (Np nc + Np, 2): Du columns, then delta_{-1}
+        theta = response[: n * nc].reshape(n, nc, 2).transpose(0, 2, 1).reshape(2 * n, nc)
         free = (powers[1:] @ x0)[:, _OUTPUTS].ravel()
-        return theta_delta @ self._lower, free + theta_delta.sum(axis=1) * prev
+        return theta, free + response[n * nc :].ravel() * prev
 
     # ---------------------------------------------------------------- internals
 
