@@ -26,7 +26,7 @@ from sumo_apf.scenario import load_scenario, write_sumo_files
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ("paper_s1", "paper_s3")
 # owners whose tuned settings tests/test_qp_settings.py checks
-KEPT_OWNERS = ("LateralMpc",)
+KEPT_OWNERS = ("LateralMpc", "CarFollowingMpc", "LaneChangeSpeedPlanner")
 
 
 def main() -> None:

@@ -31,12 +31,11 @@ from sumo_apf.config import (
 )
 from sumo_apf.qp import PersistentQp, QpResult, default_settings
 
-# Interior-point tolerances of both speed QPs (as the lateral MPC: 1e-6 instead of
-# clarabel's 1e-8, no iterative refinement). Against clarabel's defaults over 2000
-# random problems each: the lane-change QP called the same 1497 infeasible, speeds
-# moved by < 3e-5 m/s; the car-following a_0 moved by p99 3e-4, max 3e-3 m/s^2.
-SOLVER_TOLERANCE = 1e-6  # [-] tol_gap_abs, tol_gap_rel, tol_feas
-SOLVER_KT_RATIO = 1e-5  # [-] tol_ktratio
+# Both speed QPs keep clarabel's default tolerances and skip iterative refinement
+# (~40 % of a solve). On the recorded QPs of tests/test_qp_settings.py the planned
+# speeds then sit as close to a fresh default solve (<= 7e-4 m/s) as clarabel's own
+# defaults do in a solver updated in place (5e-4 m/s); the 1e-6 tolerances used before
+# saved one iteration but moved lane-change speeds by up to 7.5e-3 m/s.
 # Plans take 5-10 (lane change) and ~10, p99 32 (car following) iterations; an
 # unavoidable collision (slack of tens of metres) took up to ~150, over qp's 100.
 SOLVER_MAX_ITER = 200  # [-]
@@ -47,13 +46,10 @@ _NOMINAL_MIN_SPEED = 0.1  # [m/s] speed floor when timing the nominal profile (n
 
 
 def solver_settings() -> clarabel.DefaultSettings:
-    """``qp.default_settings`` with looser tolerances, no iterative refinement and
-    ``SOLVER_MAX_ITER`` iterations.
-    """
+    """``qp.default_settings`` without iterative refinement and with
+    ``SOLVER_MAX_ITER`` iterations."""
     s = default_settings()
     s.iterative_refinement_enable = False
-    s.tol_gap_abs = s.tol_gap_rel = s.tol_feas = SOLVER_TOLERANCE
-    s.tol_ktratio = SOLVER_KT_RATIO
     s.max_iter = SOLVER_MAX_ITER
     return s
 
