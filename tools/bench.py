@@ -189,7 +189,7 @@ def qp_floor(repeats: int = 5) -> dict[str, dict]:
                 "LaneChangeSpeedPlanner": speed.solver_settings}  # fmt: skip
     out = {}
     for owner, make in settings.items():
-        z = np.load(ROOT / "tests" / "data" / f"qps_{owner}.npz")
+        z = dict(np.load(ROOT / "tests" / "data" / f"qps_{owner}.npz"))  # in memory
         shape_P, shape_A = tuple(z["shape_P"]), tuple(z["shape_A"])
         P = sp.csc_matrix((z["P_data"][0], z["P_indices"], z["P_indptr"]), shape=shape_P)
         A = sp.csc_matrix((z["A_data"][0], z["A_indices"], z["A_indptr"]), shape=shape_A)
@@ -266,7 +266,8 @@ def main(argv=None) -> int:
     args.source = src if args.source else None
     print(f"source: {src}; medians over {args.repeats} repeats")
     results = bench(configs, args.repeats, args.source, not args.no_floor)
-    print_table(results)
+    if results:
+        print_table(results)
     if args.scaling:
         print("perceived vehicles -> perception (Frenet + lane) [ms], one planning cycle [ms]")
         for n, row in scaling().items():

@@ -618,6 +618,7 @@ class CarFollowingMpc:
         self._q = np.zeros(nz)
         self._q[self._ie] = params.cf_slack_linear_weight
         self._th, self._d0 = th, d0
+        self._loaded: bool | None = None  # the mode whose P and A the solver holds
 
     # ---------------------------------------------------------------- public API
 
@@ -720,7 +721,11 @@ class CarFollowingMpc:
         q = self._q.copy()
         q[self._ia] = -2.0 * p.cf_weight_jerk * a_prev
 
+        if follow == self._loaded:
+            P_data = A_data = None  # unchanged: clarabel's update costs ~50 ns an entry
         res = self._qp.solve(q, b, P_data=P_data, A_data=A_data)
+        if res.status != "NonFinite":  # (non-finite data never reach the solver)
+            self._loaded = follow
         if not res.ok:
             return _failed(self.t, res.status, res.solve_time)
         x = res.x
