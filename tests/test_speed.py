@@ -515,9 +515,9 @@ def test_mode_switches_give_the_plans_of_fresh_planners():
     cruise calls plans exactly what a new planner would for each call."""
     calls = [dict(gap=None), dict(gap=40.0, v_lead=15.0), dict(gap=38.0, v_lead=15.0),
              dict(gap=None), dict(gap=None), dict(gap=30.0, v_lead=12.0, a_lead=-1.0)]  # fmt: skip
-    persistent = cf()
+    persistent = CarFollowingMpc(PARAMS, VEH, APF, LIM)
     for kw in calls:
         kept = persistent.plan(20.0, 0.3, v_desired=25.0, **kw)
-        fresh = cf().plan(20.0, 0.3, v_desired=25.0, **kw)
+        fresh = CarFollowingMpc(PARAMS, VEH, APF, LIM).plan(20.0, 0.3, v_desired=25.0, **kw)
         assert kept.ok and fresh.ok
         np.testing.assert_allclose(kept.v, fresh.v, atol=1e-9)
