@@ -21,6 +21,7 @@ import pandas as pd
 
 from sumo_apf import __version__, metrics
 from sumo_apf.config import SimConfig, default_config, periods_in_plant_steps
+from sumo_apf.control.longitudinal import PreviewPi
 from sumo_apf.drivers import PlannedEgo, SumoEgo
 from sumo_apf.errors import InputError, SimulationError
 from sumo_apf.geometry.footprint import corners, overlaps
@@ -62,6 +63,10 @@ _ROUTE_END_MARGIN = 1.0  # [m] the route counts as completed this close to its e
 _REAR_END_OFFSET = 1.5  # [m] a contact from behind within this lateral offset is a rear-end
 _LOOP_STAGES = ("ego", "sumo_io", "sumo_step", "perception", "logging", "contacts", "perceived")
 _DEPART_TIMEOUT = 3600.0  # [s] simulated time to wait for the ego when no end is given
+# [m] shortest route ahead of the ego at departure that is driven: below it a run has
+# a handful of ticks (and a route under ~11 m cannot even be fitted with a spline).
+_MIN_ROUTE_AHEAD = 20.0
+_COMPLETE_ENDINGS = ("route completed", "end time reached")
 
 
 @dataclass(frozen=True)
@@ -125,6 +130,7 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
     ego_collisions = _CollisionTracker()
     sumo_collisions = _CollisionTracker()
     teleports: list[dict] = []
+    removed: list[dict] = []  # perceived vehicles that left without arriving or teleporting
     status = "incomplete"
     ended_by = ""
     info: dict = {}
@@ -143,6 +149,7 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 )
             scripts.apply(api, api.simulation.getTime() + sumo_cfg.step_length)
             api.simulationStep()
+        _check_route_ahead(request, cfg, bridge)
         route = route_geometry(net, list(api.vehicle.getRoute(request.ego_id)))
         line, layout = route.line, route.layout
         bridge.subscribe()
@@ -168,7 +175,7 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 ego.write_back(bridge)
                 scripts.apply(api, api.simulation.getTime() + sumo_cfg.step_length)
                 c2 = clock()
-                api.simulationStep()
+                bridge.step()
                 c3 = clock()
                 t = api.simulation.getTime()
                 ticks += 1
@@ -176,11 +183,12 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 stage["sumo_io"] += c2 - c1
                 stage["sumo_step"] += c3 - c2
                 if not bridge.ego_present():
-                    ended_by = "ego removed by SUMO"
+                    ended_by = bridge.why_ego_left()
                     break
                 ego.observe(bridge, t)
                 pose = ego.pose
                 c4 = clock()
+                perceived = traffic.ids
                 traffic = bridge.neighbours(line, layout)
                 c5 = clock()
                 _log_traffic(traffic_log, t, traffic)
@@ -192,6 +200,8 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 )
                 for vid in api.simulation.getStartingTeleportIDList():
                     teleports.append({"t": t, "id": vid})
+                for vid in bridge.vanished(perceived, traffic.ids):
+                    removed.append({"t": t, "id": vid})
                 c7 = clock()
                 stage["sumo_io"] += c4 - c3
                 stage["perception"] += c5 - c4
@@ -206,15 +216,16 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 if end is not None and t >= end - 1e-9:
                     ended_by = "end time reached"
                     break
-            status = "complete"
+            # The ego taken out of the simulation mid-route: outputs complete, run not.
+            status = "complete" if ended_by in _COMPLETE_ENDINGS else "aborted"
         except KeyboardInterrupt:
             ended_by = "interrupted"
             raise
         finally:
             summary = _summary(
                 request, cfg, trajectory, status, ended_by, info, ego_collisions,
-                sumo_collisions, teleports, ego.failures, time.perf_counter() - wall_start,
-                ego.lane_changes,
+                sumo_collisions, teleports, removed, ego.failures,
+                time.perf_counter() - wall_start, ego.lane_changes,
             )  # fmt: skip
             summary["timing"] = _timing(stage, ego.timing, ticks, trajectory)
             _write_outputs(request.out_dir, trajectory, traffic_log, summary, cfg)
@@ -222,6 +233,20 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
         summary.update(read_ssm(request.out_dir / SSM_FILE))
         write_json(request.out_dir / "summary.json", metrics.json_safe(summary))
     return summary
+
+
+def _check_route_ahead(request: RunRequest, cfg: SimConfig, bridge: SumoBridge) -> None:
+    """Refuse a route too short to drive on: at least _MIN_ROUTE_AHEAD and the tracker's
+    speed preview (eq 31) at the departure speed must lie ahead of the ego."""
+    ahead = bridge.route_ahead()
+    speed = bridge.ego_pose().speed
+    preview = PreviewPi(cfg.vehicle, cfg.longitudinal, cfg.timing.controller_dt)
+    need = max(_MIN_ROUTE_AHEAD, preview.preview_distance(speed))
+    if ahead < need:
+        raise SimulationError(
+            f"{request.sumocfg}: ego '{request.ego_id}' departs {ahead:.1f} m before the end "
+            f"of its route; at least {need:.1f} m of route ahead are needed"
+        )
 
 
 def _timing(stage: dict, ego_stage: dict, ticks: int, trajectory: ColumnLog) -> dict:
@@ -318,7 +343,7 @@ def _max_abs(values: np.ndarray) -> float:
 
 def _summary(
     request, cfg, trajectory: ColumnLog, status, ended_by, info, ego_collisions,
-    sumo_collisions, teleports, failures, wall_time, lane_changes,
+    sumo_collisions, teleports, removed, failures, wall_time, lane_changes,
 ) -> dict:  # fmt: skip
     """What the run was and how it ended; metrics.compute adds the measured figures."""
     t = trajectory.column("t")
@@ -344,6 +369,8 @@ def _summary(
         "teleports": len(teleports),
         "teleport_events": teleports,
         "ego_teleported": any(e["id"] == request.ego_id for e in teleports),
+        "removed_vehicles": len(removed),
+        "removed_vehicle_events": removed,
         "solver_failures": int(failures),
         "planner": request.planner,
         "lane_changes": lane_changes,

@@ -1,5 +1,6 @@
 """Acceptance in real co-simulation: the ego drives the bundled routes through SUMO traffic."""
 
+import importlib.metadata
 import json
 from pathlib import Path
 
@@ -7,6 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+import sumo_apf
 from sumo_apf.config import VehicleParams
 from sumo_apf.cosim import TIMING_COLUMNS, TRAFFIC_COLUMNS, TRAJECTORY_COLUMNS, RunRequest, run
 from sumo_apf.metrics import PER_TICK_COLUMNS
@@ -101,7 +103,27 @@ def test_traffic_reacts_to_ego(tmp_path):
     assert late["speed"].sub(70 / 3.6).abs().max() < 0.5  # settled behind the ego
 
 
-def test_same_seed_gives_identical_trajectory(tmp_path_factory):
-    a = _run(tmp_path_factory, "s_curve", end=20.0)[1].drop(columns=list(TIMING_COLUMNS))
-    b = _run(tmp_path_factory, "s_curve", end=20.0)[1].drop(columns=list(TIMING_COLUMNS))
+# Summary keys that are measurements of the machine, not results of the run.
+WALL_CLOCK_KEYS = ("wall_time_s", "real_time_factor", "timing")
+
+
+def test_same_seed_gives_identical_outputs(tmp_path_factory):
+    """Dense random traffic (SUMO's seeded flows and driver noise) around the ego."""
+    runs = [_run(tmp_path_factory, "curve_dense", end=132.0) for _ in range(2)]
+    (a, b) = (traj.drop(columns=list(TIMING_COLUMNS)) for _, traj, _ in runs)
     pd.testing.assert_frame_equal(a, b, check_exact=True)
+    traffic = [pd.read_parquet(out / "traffic.parquet") for *_, out in runs]
+    assert len(traffic[0]) > 0
+    pd.testing.assert_frame_equal(*traffic, check_exact=True)
+    # The summaries as written, apart from wall-clock figures, are identical too.
+    summaries = [json.loads((out / "summary.json").read_text()) for *_, out in runs]
+    assert set(WALL_CLOCK_KEYS) <= set(summaries[0])
+    for summary in summaries:
+        for key in WALL_CLOCK_KEYS:
+            del summary[key]
+    assert summaries[0] == summaries[1]
+    assert summaries[0]["seed"] == 7
+    versions = summaries[0]["versions"]
+    assert versions["sumo"] == importlib.metadata.version("eclipse-sumo")
+    assert versions["sumo_apf"] == sumo_apf.__version__
+    assert versions["clarabel"] == importlib.metadata.version("clarabel")

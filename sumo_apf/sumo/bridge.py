@@ -63,6 +63,46 @@ class SumoBridge:
     def ego_present(self) -> bool:
         return self.ego_id in self.api.vehicle.getIDList()
 
+    def step(self) -> None:
+        """One SUMO step.
+
+        A TraCI ``remove`` of the ego makes the step's update of the ego's context
+        subscription fail on the unknown vehicle (the step itself is done): that is the
+        ego gone (``ego_present`` tells), not an error of the run.
+        """
+        try:
+            self.api.simulationStep()
+        except self.api.TraCIException:
+            if self.ego_present():
+                raise
+
+    def why_ego_left(self) -> str:
+        """Why the ego is gone after a step: its route ended, a teleport, or a removal."""
+        sim = self.api.simulation
+        if self.ego_id in sim.getArrivedIDList():
+            return "route completed"
+        if self.ego_id in sim.getStartingTeleportIDList():
+            return "ego teleported by SUMO"
+        return "ego removed from the simulation"
+
+    def route_ahead(self) -> float:
+        """[m] from the ego's front bumper to the end of its route, along it."""
+        veh = self.api.vehicle
+        last = veh.getRoute(self.ego_id)[-1]
+        end = self.api.lane.getLength(f"{last}_0")
+        return float(veh.getDrivingDistance(self.ego_id, last, end))
+
+    def vanished(self, perceived: tuple[str, ...], now: tuple[str, ...]) -> list[str]:
+        """Vehicles perceived last step that left the simulation without arriving or
+        teleporting (removed through TraCI or by SUMO); sorted."""
+        gone = set(perceived).difference(now)
+        if not gone:
+            return []
+        sim = self.api.simulation
+        accounted = {*self.api.vehicle.getIDList(), *sim.getArrivedIDList(),
+                     *sim.getStartingTeleportIDList()}  # fmt: skip
+        return sorted(gone - accounted)
+
     def subscribe(self) -> None:
         """Read the vehicles within the perception range of the ego every step."""
         self.api.vehicle.subscribeContext(
