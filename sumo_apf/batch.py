@@ -6,12 +6,17 @@ one simulation at a time, sent over a pipe; the parent waits on the pipes and th
 processes' sentinels with a deadline per run. A run past its wall-clock timeout, or a
 worker that dies (a crash in SUMO), is recorded (``timeout`` / ``failed`` with the
 reason), its worker is killed and replaced, and the other runs go on. An exception
-inside a run is recorded as ``failed`` with its one-line message; the worker lives on.
+inside a run is recorded as ``failed`` with its one-line message; the worker lives on,
+its memory flat over any number of runs (a full garbage collection after each run).
+Ctrl-C is the parent's alone (the workers ignore SIGINT): it kills the runs under way,
+writes runs.parquet with the finished ones and raises ``BatchInterrupted``.
 
 With a Dask scheduler each run is one task keyed ``sumo-apf-<run id>`` (a key the
 scheduler already holds is not computed again), and the task runs the simulation in a
 fresh subprocess (``python -m sumo_apf.batch``) with the timeout, so a hung libsumo can be
-killed there too.
+killed there too; that subprocess dies with its Dask worker. A Dask worker lost mid-run
+is the scheduler's to retry (``distributed.scheduler.allowed-failures``); after that the
+run is ``failed`` ("dask worker died mid-run (KilledWorker: ...)").
 
 Outputs: ``DIR/runs/<id>/`` as for ``sumo-apf run`` (summary.json written last) and
 ``DIR/runs.parquet``, one row per run, rewritten atomically after every finished run.
@@ -21,11 +26,15 @@ A run whose summary.json says ``complete`` is skipped on a re-run; others are re
 from __future__ import annotations
 
 import contextlib
+import ctypes
+import gc
 import json
 import multiprocessing
 import os
+import signal
 import subprocess
 import sys
+import threading
 import time
 import traceback
 from multiprocessing.connection import wait
@@ -45,6 +54,8 @@ METRICS = (
 )  # fmt: skip
 STATUSES = ("complete", "failed", "timeout")
 RUNS_FILE = "runs.parquet"
+_PARENT_ENV = "SUMO_APF_BATCH_PARENT"  # pid of the process that started a Dask run process
+_PR_SET_PDEATHSIG = 1  # <sys/prctl.h>
 
 
 # -- one run (inside a worker) --------------------------------------------------------------
@@ -68,12 +79,12 @@ def _row(spec: RunSpec, status: str, reason: str, wall: float, summary: dict | N
     for key in METRICS:
         value = (summary or {}).get(key)
         row[key] = float(value) if isinstance(value, int | float) else float("nan")
-    row["rss_mb"] = _peak_rss_mb() if status == "complete" else float("nan")
+    row["rss_mb"] = _rss_mb() if status == "complete" else float("nan")
     return row
 
 
-def _peak_rss_mb() -> float:
-    """The current process's resident set size [MB] (Linux /proc), after the run."""
+def _rss_mb() -> float:
+    """The current process's resident set size [MB] (Linux /proc)."""
     try:
         with open("/proc/self/statm") as f:
             pages = int(f.read().split()[1])
@@ -83,14 +94,29 @@ def _peak_rss_mb() -> float:
 
 
 def execute_run(spec: RunSpec | dict, out_root: str | Path) -> dict:
-    """Run one simulation in this process; a failure becomes a row, never an exception."""
+    """Run one simulation in this process; a failure becomes a row, never an exception.
+
+    The run's garbage is collected before the row (and its ``rss_mb``) is made: a run
+    leaves reference cycles behind (sumolib's network graph, ~1.3 MB per read of even
+    the bundled networks, edges, nodes, lanes and connections pointing at each other)
+    that only a full collection frees, and in a long-lived worker with ~100 000 live
+    objects Python runs one only every few dozen runs: its RSS rose ~1.5 MB per run
+    between them and kept the high-water mark (~235 -> 330 MB over 200 short runs).
+    """
+    spec = RunSpec.from_dict(spec) if isinstance(spec, dict) else spec
+    wall0 = time.perf_counter()
+    status, reason, summary = _execute(spec, run_dir(out_root, spec.run_id))
+    wall = time.perf_counter() - wall0
+    gc.collect()
+    return _row(spec, status, reason, wall, summary)
+
+
+def _execute(spec: RunSpec, folder: Path) -> tuple[str, str, dict | None]:
+    """(status, reason, summary) of one run in ``folder``; failures recorded there."""
     from sumo_apf.config import with_overrides
     from sumo_apf.cosim import RunRequest, run
     from sumo_apf.scenario import load_scenario, write_sumo_files
 
-    spec = RunSpec.from_dict(spec) if isinstance(spec, dict) else spec
-    folder = run_dir(out_root, spec.run_id)
-    wall0 = time.perf_counter()
     try:
         base = Path(spec.base)
         folder.mkdir(parents=True, exist_ok=True)
@@ -118,13 +144,11 @@ def execute_run(spec: RunSpec | dict, out_root: str | Path) -> dict:
             summary = run(request)
     except Exception as exc:  # noqa: BLE001 - every failure is recorded, the batch goes on
         reason = f"{type(exc).__name__}: {exc}".splitlines()[0]
-        wall = time.perf_counter() - wall0
         _write_failure(folder, "failed", reason, traceback.format_exc())
-        return _row(spec, "failed", reason, wall, None)
-    wall = time.perf_counter() - wall0
+        return "failed", reason, None
     if summary.get("status") != "complete":
-        return _row(spec, "failed", f"run ended {summary.get('ended_by')!r}", wall, summary)
-    return _row(spec, "complete", "", wall, summary)
+        return "failed", f"run ended {summary.get('ended_by')!r}", summary
+    return "complete", "", summary
 
 
 class _StderrTo:
@@ -161,7 +185,9 @@ def _worker_main(conn) -> None:
     """A pool worker: run the specs it is sent, one at a time, until it gets None."""
     import warnings
 
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     warnings.filterwarnings("ignore")
+    frozen = False
     while True:
         try:
             job = conn.recv()
@@ -171,16 +197,52 @@ def _worker_main(conn) -> None:
             return
         spec, out_root = job
         conn.send(execute_run(spec, out_root))
+        if not frozen:
+            # What lives after the first run (modules, their caches) lives for good:
+            # frozen, the full collection after each run visits only what runs leave
+            # (~1 ms instead of ~55 ms over ~100 000 objects).
+            gc.freeze()
+            frozen = True
 
 
 # -- the local pool -------------------------------------------------------------------------
+
+
+@contextlib.contextmanager
+def _sigint_ignored():
+    """Start children with SIGINT ignored (inherited, and Python keeps it so).
+
+    Ctrl-C in a terminal reaches the whole process group: a worker would die of it
+    with a traceback, mid-import or mid-run, while the parent stops the batch in order
+    (kills the runs under way, keeps runs.parquet). A Ctrl-C in the few milliseconds of
+    a process start is lost.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def _how_it_ended(exitcode: int | None) -> str:
+    """``killed by SIGKILL`` for a negative exit code (a signal), else ``exit code N``."""
+    if exitcode is not None and exitcode < 0:
+        try:
+            return f"killed by {signal.Signals(-exitcode).name}"
+        except ValueError:
+            return f"killed by signal {-exitcode}"
+    return f"exit code {exitcode}"
 
 
 class _Worker:
     def __init__(self, ctx) -> None:
         self.conn, child = ctx.Pipe()
         self.process = ctx.Process(target=_worker_main, args=(child,), daemon=True)
-        self.process.start()
+        with _sigint_ignored():
+            self.process.start()
         child.close()
         self.spec: RunSpec | None = None
         self.started = 0.0
@@ -189,6 +251,11 @@ class _Worker:
     def send(self, spec: RunSpec, out_root: Path) -> None:
         self.spec, self.started = spec, time.perf_counter()
         self.conn.send((spec.to_dict(), str(out_root)))
+
+    def exitcode(self) -> int | None:
+        """The exit code of a worker that died (its pipe may close before it is reaped)."""
+        self.process.join(2)
+        return self.process.exitcode
 
     def kill(self) -> None:
         self.process.kill()
@@ -241,8 +308,7 @@ def run_local(specs: list[RunSpec], out_root: Path, workers: int, timeout: float
                         on_row(row)
                         continue
                 if w.process.sentinel in ready or w.conn in ready:  # died mid-run
-                    code = w.process.exitcode
-                    reason = f"worker process died (exit code {code})"
+                    reason = f"worker process died mid-run ({_how_it_ended(w.exitcode())})"
                     status = "failed"
                 elif timeout is not None and now - w.started >= timeout:
                     reason = f"no result within the {timeout:g} s wall-clock timeout"
@@ -278,8 +344,9 @@ def execute_run_isolated(spec: dict, out_root: str, timeout: float | None) -> di
     result.unlink(missing_ok=True)
     wall0 = time.perf_counter()
     cmd = [sys.executable, "-m", "sumo_apf.batch", json.dumps(spec), str(out_root), str(result)]
+    env = {**os.environ, _PARENT_ENV: str(os.getpid())}
     try:
-        proc = subprocess.run(cmd, timeout=timeout, capture_output=True, text=True)
+        proc = subprocess.run(cmd, timeout=timeout, capture_output=True, text=True, env=env)
     except subprocess.TimeoutExpired:
         reason = f"no result within the {timeout:g} s wall-clock timeout"
         _write_failure(folder, "timeout", reason)
@@ -288,7 +355,7 @@ def execute_run_isolated(spec: dict, out_root: str, timeout: float | None) -> di
         return json.loads(result.read_text())
     except (OSError, json.JSONDecodeError):
         tail = (proc.stderr or "").strip().splitlines()[-1:] or [""]
-        reason = f"run process died (exit code {proc.returncode}) {tail[0]}".strip()
+        reason = f"run process died mid-run ({_how_it_ended(proc.returncode)}) {tail[0]}".strip()
         _write_failure(folder, "failed", reason, proc.stderr or "")
         return _row(s, "failed", reason, time.perf_counter() - wall0, None)
 
@@ -316,10 +383,20 @@ def run_dask(specs: list[RunSpec], out_root: Path, address: str, timeout: float 
                 row = future.result()
             except Exception as exc:  # noqa: BLE001 - a lost worker, a killed task
                 s = by_key[future.key]
-                row = _row(s, "failed", f"dask task failed: {type(exc).__name__}: {exc}",
-                           float("nan"), None)  # fmt: skip
+                row = _row(s, "failed", _dask_reason(exc), float("nan"), None)
+                _write_failure(run_dir(out_root, s.run_id), "failed", row["reason"])
             on_row(row)
             future.release()
+
+
+def _dask_reason(exc: Exception) -> str:
+    """One line: KilledWorker (the scheduler saw the task's workers die; it retries on
+    another worker up to ``distributed.scheduler.allowed-failures`` times first)."""
+    text = str(exc).strip()
+    first = text.split(". ")[0].splitlines()[0] if text else ""
+    killed = type(exc).__name__ == "KilledWorker"
+    what = "dask worker died mid-run" if killed else "dask task failed"
+    return f"{what} ({type(exc).__name__}: {first})"
 
 
 # -- the batch ------------------------------------------------------------------------------
@@ -356,6 +433,16 @@ class BatchProgress:
         if self.tty and self.done:
             self.stream.write("\n")
             self.stream.flush()
+
+
+class BatchInterrupted(KeyboardInterrupt):
+    """Ctrl-C during a batch, after the runs under way were stopped and runs.parquet written."""
+
+    def __init__(self, table: pd.DataFrame, total: int, path: Path) -> None:
+        self.table, self.total, self.path = table, total, path
+        done = int((table["status"] == "complete").sum()) if len(table) else 0
+        super().__init__(f"{done} of {total} runs complete in {path}; the runs under way "
+                         "were stopped; the same command resumes")  # fmt: skip
 
 
 def write_table(rows: list[dict], path: Path) -> pd.DataFrame:
@@ -397,23 +484,44 @@ def run_batch(study: Study, out_root: Path, workers: int | None = None,
             bar.update(row)
         table()
 
+    interrupted = False
     try:
         if todo:
             if scheduler:
                 run_dask(todo, out_root, scheduler, timeout, on_row)
             else:
                 run_local(todo, out_root, workers or os.cpu_count() or 1, timeout, on_row)
+    except KeyboardInterrupt:  # the workers are stopped by now; the table is written below
+        interrupted = True
     finally:
         if bar is not None:
             bar.close()
         result = table()
+    if interrupted:
+        raise BatchInterrupted(result, len(study.runs), path)
     return result
+
+
+def _die_with_parent() -> None:
+    """Linux: SIGKILL this run process when the Dask worker thread that started it ends.
+
+    A Dask worker killed mid-run would otherwise leave its simulation running and
+    writing into the run folder while the scheduler retries the run elsewhere.
+    """
+    parent = os.environ.get(_PARENT_ENV)
+    if parent is None or not sys.platform.startswith("linux"):
+        return
+    libc = ctypes.CDLL(None, use_errno=True)
+    libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
+    if os.getppid() != int(parent):  # the parent died before prctl
+        os._exit(1)
 
 
 def _main(argv: list[str]) -> int:
     """``python -m sumo_apf.batch SPEC_JSON OUT_ROOT ROW_JSON``: one run (Dask's subprocess)."""
     import warnings
 
+    _die_with_parent()
     warnings.filterwarnings("ignore")
     spec, out_root, row_path = json.loads(argv[0]), argv[1], Path(argv[2])
     row = execute_run(spec, out_root)

@@ -219,17 +219,24 @@ def _batch_stats(args: argparse.Namespace) -> int:
 
 
 def _cmd_batch(args: argparse.Namespace) -> int:
-    from sumo_apf.batch import run_batch
+    from sumo_apf.batch import BatchInterrupted, run_batch
     from sumo_apf.study import load_study
 
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers {args.workers}: expected at least 1")
     if args.timeout is not None and args.timeout <= 0:
         raise InputError(f"--timeout {args.timeout}: expected a time > 0 s")
-    study = load_study(Path(args.study))
     out = Path(args.out)
-    table = run_batch(study, out, workers=args.workers, scheduler=args.scheduler,
-                      timeout=args.timeout)  # fmt: skip
+    try:
+        study = load_study(Path(args.study))
+        table = run_batch(study, out, workers=args.workers, scheduler=args.scheduler,
+                          timeout=args.timeout)  # fmt: skip
+    except BatchInterrupted as exc:  # not main()'s message: that one is for a single run
+        print(f"sumo-apf: batch interrupted: {exc}", file=sys.stderr)
+        return 130
+    except KeyboardInterrupt:
+        print("sumo-apf: batch interrupted before any run started", file=sys.stderr)
+        return 130
     counts = table["status"].value_counts().to_dict()
     print(f"{study.name}: {len(table)} runs: "
           + ", ".join(f"{counts.get(k, 0)} {k}" for k in ("complete", "failed", "timeout"))

@@ -4,6 +4,12 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -134,6 +140,170 @@ def test_dask_local_cluster_gives_the_same_rows(done, tmp_path):
     assert list(table["status"]) == ["complete"] * 4
     for col in ("collisions", "distance_m", "mean_speed_mps", "lane_changes"):
         np.testing.assert_allclose(table[col], local[col])
+
+
+# -- faults: a worker killed mid-run, Ctrl-C, a Dask worker lost ---------------------------
+
+
+def _procs() -> list[tuple[int, int, bytes]]:
+    """(pid, parent pid, command line) of every live process, from /proc."""
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            state, ppid = stat.read_text().rsplit(")", 1)[1].split()[:2]
+            cmd = (stat.parent / "cmdline").read_bytes()
+        except (OSError, ValueError):
+            continue
+        if state not in ("Z", "X"):
+            out.append((int(stat.parent.name), int(ppid), cmd))
+    return out
+
+
+def _workers_of(parent: int) -> list[int]:
+    """The spawned batch workers of ``parent``."""
+    return [pid for pid, ppid, cmd in _procs() if ppid == parent and b"spawn_main" in cmd]
+
+
+def _running(pid: int, rid: str) -> bool:
+    """Does worker ``pid`` run ``rid`` now? (its stderr goes to that run's sumo.log)"""
+    try:
+        return os.readlink(f"/proc/{pid}/fd/2").endswith(f"{rid}/sumo.log")
+    except OSError:
+        return False
+
+
+def _alive(pid: int) -> bool:
+    return any(p == pid for p, _, _ in _procs())
+
+
+def _until(predicate, timeout: float = 60.0, every: float = 0.02):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(every)
+    raise AssertionError("timed out waiting")
+
+
+def _summaries(out: Path) -> dict[str, int]:
+    """run id -> mtime of its summary.json, for the complete runs."""
+    found = {}
+    for path in (out / "runs").glob("*/summary.json"):
+        if json.loads(path.read_text()).get("status") == "complete":
+            found[path.parent.name] = path.stat().st_mtime_ns
+    return found
+
+
+def test_worker_killed_mid_run_is_failed_others_complete_and_rerun_redoes_it(tmp_path):
+    study = tiny(tmp_path, 'seed = [1, 2]\nplanner = ["apf", "sumo"]\n', end=20.0)
+    victim = next(s for s in load_study(study).runs if s.planner == "apf" and s.seed == 1)
+    killed: list[int] = []
+
+    def kill_its_worker() -> None:
+        pid = _until(lambda: next((p for p in _workers_of(os.getpid())
+                                   if _running(p, victim.run_id)), None))  # fmt: skip
+        time.sleep(0.5)  # well into the run (~2.5 s)
+        os.kill(pid, signal.SIGKILL)
+        killed.append(pid)
+
+    killer = threading.Thread(target=kill_its_worker, daemon=True)
+    killer.start()
+    out = tmp_path / "out"
+    table = run_batch(load_study(study), out, workers=2, progress=False)
+    killer.join(5)
+    assert killed
+    row = table.set_index("run_id").loc[victim.run_id]
+    assert row["status"] == "failed"
+    assert row["reason"] == "worker process died mid-run (killed by SIGKILL)"
+    failure = json.loads((out / "runs" / victim.run_id / "failure.json").read_text())
+    assert failure["reason"] == row["reason"]
+    assert (table["status"] == "complete").sum() == 3  # the others, one on a new worker
+    before = _summaries(out)
+    assert victim.run_id not in before and len(before) == 3
+    assert main(["batch", str(study), "--out", str(out), "--workers", "2"]) == 0
+    after = _summaries(out)
+    assert set(after) == {*before, victim.run_id}
+    assert all(after[r] == before[r] for r in before)  # only the killed run was redone
+    assert list(pd.read_parquet(out / "runs.parquet")["status"]) == ["complete"] * 4
+
+
+def test_ctrl_c_stops_the_batch_in_order_and_rerun_resumes(tmp_path):
+    study = tiny(tmp_path, 'seed = [1, 2, 3]\nplanner = ["apf"]\n', end=10.0)
+    runs = load_study(study).runs
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "sumo_apf.cli", "batch", str(study), "--out", str(out),
+           "--workers", "1"]  # fmt: skip
+    # its own session: the signal goes to the whole group, as Ctrl-C in a terminal does
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)  # fmt: skip
+    try:
+        done = _until(lambda: _summaries(out))  # the first run is complete ...
+        workers = _until(lambda: _workers_of(proc.pid))
+        under_way = _until(lambda: next((s.run_id for s in runs for p in workers
+                                         if s.run_id not in done and _running(p, s.run_id)),
+                                        None))  # fmt: skip
+        time.sleep(0.3)  # ... and the second under way
+        os.killpg(proc.pid, signal.SIGINT)
+        t0 = time.monotonic()
+        _, err = proc.communicate(timeout=30)
+        assert time.monotonic() - t0 < 5.0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130
+    assert "Traceback" not in err
+    said = [line for line in err.splitlines() if "interrupted" in line]
+    assert len(said) == 1 and said[0].startswith("sumo-apf: batch interrupted: ")
+    assert "the same command resumes" in said[0]
+    assert not any(_alive(p) for p in workers)
+    table = pd.read_parquet(out / "runs.parquet")
+    complete = _summaries(out)
+    assert set(table.loc[table["status"] == "complete", "run_id"]) == set(complete)
+    assert under_way not in complete and 1 <= len(complete) < 3
+    assert main(["batch", str(study), "--out", str(out), "--workers", "1"]) == 0
+    after = _summaries(out)
+    assert len(after) == 3 and all(after[r] == complete[r] for r in complete)
+
+
+def test_dask_worker_killed_mid_run_is_failed(tmp_path):
+    distributed = pytest.importorskip("dask.distributed")
+    import dask
+
+    study = tiny(tmp_path, 'seed = [1]\nplanner = ["apf", "sumo"]\n', end=20.0)
+    victim = next(s for s in load_study(study).runs if s.planner == "apf")
+    orphans: list[int] = []
+    out = tmp_path / "out"
+
+    def kill_its_dask_worker() -> None:
+        key = victim.run_id.encode()
+
+        def run_process():
+            mine = [(p, pp) for p, pp, cmd in _procs() if b"sumo_apf.batch" in cmd and key in cmd]
+            return mine[0] if mine else None
+
+        pid, ppid = _until(run_process)
+        _until(lambda: (out / "runs" / victim.run_id / "sumo.log").exists())  # simulating
+        time.sleep(0.3)
+        orphans.append(pid)
+        os.kill(ppid, signal.SIGKILL)  # the Dask worker process, not the run process
+
+    # no retry on another worker (the default is 3): the first loss is the run's failure
+    no_retry = dask.config.set({"distributed.scheduler.allowed-failures": 0})
+    with no_retry, distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1,
+                                            dashboard_address=None) as cluster:  # fmt: skip
+        killer = threading.Thread(target=kill_its_dask_worker, daemon=True)
+        killer.start()
+        table = run_batch(load_study(study), out, timeout=60, progress=False,
+                          scheduler=cluster.scheduler_address)  # fmt: skip
+        killer.join(5)
+    by = table.set_index("planner")
+    assert by.loc["apf", "status"] == "failed"
+    assert by.loc["apf", "reason"].startswith("dask worker died mid-run (KilledWorker: ")
+    assert "\n" not in by.loc["apf", "reason"]
+    assert by.loc["sumo", "status"] == "complete"
+    # the run process died with its worker (it would run on, orphaned, for ~2 s more)
+    _until(lambda: not _alive(orphans[0]), timeout=1.0)
 
 
 # -- group statistics on a hand-made runs.parquet ------------------------------------------
