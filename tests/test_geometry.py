@@ -129,3 +129,14 @@ def test_lane_layout_changing_lanes():
     np.testing.assert_allclose(layout.lane_lines(150.0), [-1.75, 1.75, 5.5, 9.25])
     np.testing.assert_array_equal(layout.nearest_lane(s, np.array([3.0, 8.0, 3.0])), [1, 2, 0])
     np.testing.assert_array_equal(layout.on_road(s, np.array([5.9, 9.3, -1.4])), [1, 0, 1])
+
+
+@pytest.mark.parametrize("length", [0.5, 3.0, 10.0])
+def test_short_noisy_straight_is_a_straight_line(length):
+    """A few SUMO shape points (a short junction lane) are too few to smooth: the line
+    falls back to the interpolating spline instead of failing."""
+    line = ReferenceLine(np.array([[0.0, 0.0], [length, 0.0]]), position_noise=0.01 / 12**0.5)
+    assert line.length == pytest.approx(length, abs=1e-9)
+    s, d = line.to_frenet(0.5 * length, 0.2)
+    assert float(s) == pytest.approx(0.5 * length, abs=1e-9)
+    assert float(d) == pytest.approx(0.2, abs=1e-9)

@@ -337,7 +337,8 @@ def sparse_form_steer(speed: float, problem: LateralProblem) -> float:
     A = sp.csc_matrix(np.vstack(eq + [np.array(ineq)]))
     b = np.concatenate([np.concatenate(beq), bineq])
     cones = [clarabel.ZeroConeT(nx * n), clarabel.NonnegativeConeT(len(bineq))]
-    sol = clarabel.DefaultSolver(sp.csc_matrix(np.triu(P)), q, A, b, cones, default_settings()).solve()
+    P_upper = sp.csc_matrix(np.triu(P))
+    sol = clarabel.DefaultSolver(P_upper, q, A, b, cones, default_settings()).solve()
     assert str(sol.status) == "Solved"
     return prev + sol.x[iu]
 

@@ -250,7 +250,7 @@ def main(argv=None) -> int:
                     help="also time perception + one planning cycle with 10 / 50 / 200 "
                     "synthetic vehicles (in process)")  # fmt: skip
     ap.add_argument("--qp-floor", action="store_true",
-                    help="also time clarabel alone on the recorded QPs (tests/data)")
+                    help="also time clarabel alone on the recorded QPs (tests/data)")  # fmt: skip
     ap.add_argument("--json", type=Path, default=None, help="write the medians here")
     args = ap.parse_args(argv)
 

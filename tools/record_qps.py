@@ -2,11 +2,11 @@
 
     python tools/record_qps.py            # writes tests/data/qps_<Owner>.npz
 
-Runs S1 and S3 with the paper's planner and keeps solves of each
-persistent QP (at most ``--keep``, evenly spaced), by the class or function that owns it (the lateral MPC, the car-following MPC, the
-lane-change speed QP): pattern, P and A data, q and b. Re-run it whenever a QP's
-formulation changes; the test then checks the tuned clarabel settings against the
-defaults on the new set.
+Runs S1 and S3 with the paper's planner and keeps solves of each persistent QP (at
+most ``--keep``, evenly spaced) by the class that owns it (the lateral MPC, the
+car-following MPC, the lane-change speed QP): pattern, P and A data, q and b. Re-run
+it whenever a QP's formulation changes; the test then checks the tuned clarabel
+settings against the defaults on the new set.
 """
 
 from __future__ import annotations

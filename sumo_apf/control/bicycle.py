@@ -78,14 +78,15 @@ def euler_matrices(
     lf, lr = vehicle.lf, vehicle.lr
     cf, cr = vehicle.cornering_stiffness_front, vehicle.cornering_stiffness_rear
     h = dt
+    coupling = lr * cr - lf * cf
     Ad = np.array(
         [
-            [1.0 - h * (cf + cr) / (m * u), 0.0, h * ((lr * cr - lf * cf) / (m * u) - u), 0.0],
+            [1.0 - h * (cf + cr) / (m * u), 0.0, h * (coupling / (m * u) - u), 0.0],
             [0.0, 1.0, h, 0.0],
-            [h * (lr * cr - lf * cf) / (iz * u), 0.0, 1.0 - h * (lf * lf * cf + lr * lr * cr) / (iz * u), 0.0],
+            [h * coupling / (iz * u), 0.0, 1.0 - h * (lf * lf * cf + lr * lr * cr) / (iz * u), 0.0],
             [h, h * u, 0.0, 1.0],
         ]
-    )  # fmt: skip
+    )
     Bd = np.array([[h * cf / m], [0.0], [h * lf * cf / iz], [0.0]])
     return Ad, Bd
 

@@ -104,9 +104,12 @@ class _PiecewiseCubic:
         )
 
 
+_MIN_SMOOTHING_POINTS = 5  # FITPACK's cubic smoothing needs more points than coefficients
+
+
 def _fit(u: np.ndarray, pts: np.ndarray, noise: float) -> _PiecewiseCubic:
     """Interpolating spline through the points, or smoothing within ``noise``."""
-    if noise <= 0.0:
+    if noise <= 0.0 or len(u) < _MIN_SMOOTHING_POINTS:  # too few points to smooth
         return _PiecewiseCubic(CubicSpline(u, pts, axis=0))
     # FITPACK keeps sum of squared residuals <= s; 2 n sigma^2 removes the rounding noise
     # (curvature within ~1 %) while every point stays within a few sigma of its input.
