@@ -237,6 +237,9 @@ class EgoParams:
     desired_speed: float = 70.0 / 3.6  # [m/s] paper's scenarios: 70 km/h
     perception_range: float = 150.0  # [m] radius in which neighbours are read
     lane_keep_preview: float = 60.0  # [m] length of the lane-keeping reference ahead
+    # [m/s] desired and scripted speeds may exceed the route's fastest lane limit by this
+    # (SUMO's own drivers exceed limits by their speedFactor, ~10 %); more is refused
+    speed_limit_margin: float = 20.0 / 3.6
 
 
 @dataclass(frozen=True)

@@ -31,7 +31,7 @@ from sumo_apf.planning.strategy import ApfPlanner
 from sumo_apf.recorder import ColumnLog, write_json, write_parquet
 from sumo_apf.scenario import ObstacleSpec, SpeedScripts
 from sumo_apf.sumo.bridge import SumoBridge
-from sumo_apf.sumo.network import read_net, route_geometry
+from sumo_apf.sumo.network import check_speed, read_net, route_geometry
 from sumo_apf.sumo.session import SumoSession, read_sumocfg, sumo_version
 from sumo_apf.sumo.ssm import SSM_FILE, read_ssm, ssm_options
 
@@ -151,6 +151,9 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
             api.simulationStep()
         _check_route_ahead(request, cfg, bridge)
         route = route_geometry(net, list(api.vehicle.getRoute(request.ego_id)))
+        if request.planner != "sumo":  # SUMO's own ego keeps its own speed limits
+            check_speed(f"{request.sumocfg}: ego.desired_speed", cfg.ego.desired_speed,
+                        route.speed_limit, cfg.ego.speed_limit_margin)  # fmt: skip
         line, layout = route.line, route.layout
         bridge.subscribe()
         pose = bridge.ego_pose()

@@ -44,7 +44,7 @@ from typing import Any
 
 from sumo_apf.config import SimConfig, default_config, with_overrides
 from sumo_apf.errors import ConfigError, InputError
-from sumo_apf.sumo.network import read_net
+from sumo_apf.sumo.network import check_speed, read_net, speed_limit
 from sumo_apf.sumo.session import read_sumocfg
 
 KMH = 1.0 / 3.6
@@ -268,7 +268,9 @@ def write_sumo_files(scenario: Scenario, folder: Path) -> Path:
     for ob in scenario.obstacles:
         ET.SubElement(root, "vType", id=f"scn_{ob.id}", length=f"{ob.length}",
                       width=f"{ob.width}", **_SCRIPTED)  # fmt: skip
-    place = _Placer(read_net(net_cfg.net_file), _ego_route(scenario.network), scenario.path)
+    net, route = read_net(net_cfg.net_file), _ego_route(scenario.network)
+    _check_speeds(scenario, speed_limit(net, route))
+    place = _Placer(net, route, scenario.path)
     for ob in scenario.obstacles:
         edges, pos = place(scenario.ego_position + ob.distance, ob.id, ob.lane)
         veh = ET.SubElement(root, "vehicle", id=ob.id, type=f"scn_{ob.id}", depart="0",
@@ -299,6 +301,18 @@ def write_sumo_files(scenario: Scenario, folder: Path) -> Path:
     out = folder / "scenario.sumocfg"
     _write(cfg, out)
     return out
+
+
+def _check_speeds(scenario: Scenario, limit: float) -> None:
+    """Every speed the scenario asks for, against the road's limit plus the margin."""
+    margin = scenario.config.ego.speed_limit_margin
+    where = f"{scenario.path}: "
+    check_speed(where + "ego.speed_kmh", scenario.ego_speed, limit, margin)
+    check_speed(where + "ego.desired_speed_kmh", scenario.desired_speed, limit, margin)
+    for i, ob in enumerate(scenario.obstacles):
+        for k, v in enumerate([ob.speed] + [c.to for c in ob.changes]):
+            key = "speed_kmh" if k == 0 else f"speed_changes[{k - 1}].to_kmh"
+            check_speed(where + f"obstacles[{i}].{key}", v, limit, margin)
 
 
 class _Placer:

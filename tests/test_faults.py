@@ -272,3 +272,21 @@ def test_single_lane_road_follows_a_slower_leader(tmp_path):
     assert (traj["target_id"].iloc[100:] == "leader").all()
     assert traj["gap_m"].min() > 20.0
     assert abs(traj["speed"].iloc[-1] - 50 * KMH) < 0.5 * KMH
+
+
+@pytest.mark.sumo
+def test_desired_speed_far_above_the_road_limit_is_refused(tmp_path):
+    """straight.sumocfg is limited to 100 km/h; the margin allows 120 km/h."""
+    from sumo_apf.config import default_config, with_overrides
+    from sumo_apf.errors import InputError
+
+    cfg = with_overrides(default_config(), {"ego.desired_speed": 150.0 / 3.6})
+    out = tmp_path / "out"
+    with pytest.raises(InputError) as err:
+        run(RunRequest(NETWORKS / "straight.sumocfg", out, end=5.0, config=cfg))
+    message = str(err.value)
+    assert "ego.desired_speed = 150.0 km/h exceeds the route's speed limit of 100.0 km/h" in message
+    assert "\n" not in message
+    assert not (out / "summary.json").exists()
+    ok = with_overrides(default_config(), {"ego.desired_speed": 115.0 / 3.6})
+    assert run(RunRequest(NETWORKS / "straight.sumocfg", tmp_path / "ok", end=2.0, config=ok))

@@ -26,6 +26,26 @@ class RouteGeometry:
     line: ReferenceLine
     layout: LaneLayout
     edge_ids: tuple[str, ...]
+    speed_limit: float  # [m/s] the fastest lane limit along the route
+
+
+def speed_limit(net, edge_ids: list[str], vclass: str = "passenger") -> float:
+    """[m/s] the highest speed limit of the lanes ``vclass`` may use on these edges."""
+    return max(
+        (lane.getSpeed() for eid in edge_ids if net.hasEdge(eid)
+         for lane in _drivable_lanes(net.getEdge(eid), vclass)),
+        default=0.0,
+    )  # fmt: skip
+
+
+def check_speed(what: str, speed: float, limit: float, margin: float) -> None:
+    """Refuse ``speed`` [m/s] above the road's ``limit`` by more than ``margin``."""
+    if speed > limit + margin:
+        raise InputError(
+            f"{what} = {speed * 3.6:.1f} km/h exceeds the route's speed limit of "
+            f"{limit * 3.6:.1f} km/h by more than ego.speed_limit_margin = "
+            f"{margin * 3.6:.1f} km/h"
+        )
 
 
 def read_net(path: Path) -> sumolib.net.Net:
@@ -102,4 +122,5 @@ def route_geometry(net, edge_ids: list[str], vclass: str = "passenger") -> Route
         LaneSection(float(s0), tuple(lane.getWidth() for lane in lanes), edge.getID())
         for s0, (edge, lanes) in zip(s_starts, edges, strict=True)
     ]
-    return RouteGeometry(line, LaneLayout(sections), tuple(e.getID() for e, _ in edges))
+    ids = tuple(e.getID() for e, _ in edges)
+    return RouteGeometry(line, LaneLayout(sections), ids, speed_limit(net, list(ids), vclass))
