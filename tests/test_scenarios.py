@@ -134,11 +134,15 @@ speed_kmh = 20.0
         (("end = 10.0", 'end = 10.0\n[config]\n"mpc.horizon" = -3'), "mpc.horizon = -3"),
         (("end = 10.0", 'end = 10.0\n[config]\n"mpc.nope" = 1'), "unknown configuration key"),
         (("lane = 0\ndistance", "lane = 5\ndistance"), "lane 5 does not exist"),
-        (("speed_kmh = 20.0", "speed_kmh = 130.0"),
-         "obstacles[0].speed_kmh = 130.0 km/h exceeds the route's speed limit of 100.0 km/h "
-         "by more than ego.speed_limit_margin = 20.0 km/h"),
-        (("speed_kmh = 70.0", "speed_kmh = 70.0\ndesired_speed_kmh = 150.0"),
-         "ego.desired_speed_kmh = 150.0 km/h exceeds"),
+        (
+            ("speed_kmh = 20.0", "speed_kmh = 130.0"),
+            "obstacles[0].speed_kmh = 130.0 km/h exceeds the route's speed limit of 100.0 km/h "
+            "by more than ego.speed_limit_margin = 20.0 km/h",
+        ),
+        (
+            ("speed_kmh = 70.0", "speed_kmh = 70.0\ndesired_speed_kmh = 150.0"),
+            "ego.desired_speed_kmh = 150.0 km/h exceeds",
+        ),
     ],
 )
 def test_bad_scenarios_are_named_in_one_line(tmp_path, edit, message):
