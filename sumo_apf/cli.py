@@ -320,7 +320,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"sumo-apf: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("sumo-apf: interrupted; the run folder is marked incomplete", file=sys.stderr)
+        print("sumo-apf: interrupted; the run folder holds an incomplete run", file=sys.stderr)
         return 130
 
 

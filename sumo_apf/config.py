@@ -357,6 +357,7 @@ def _validate(cfg: SimConfig) -> None:
         )
     if cfg.plant.kinematic_blend_high <= cfg.plant.kinematic_blend_low:
         raise ConfigError("plant.kinematic_blend_high must exceed plant.kinematic_blend_low")
+    periods_in_plant_steps(cfg.timing, cfg.timing.plant_dt)  # SUMO's step is checked at run
 
 
 def with_overrides(cfg: SimConfig, overrides: dict[str, Any]) -> SimConfig:

@@ -58,6 +58,14 @@ def test_malformed_route_file(tmp_path):
     assert_one_line_error(sumo_apf("run", cfg), "r.rou.xml", "malformed XML")
 
 
+def test_malformed_net_file(tmp_path):
+    (tmp_path / "bad.net.xml").write_text("<net><edge id='a'")
+    cfg = _cfg(tmp_path, net=tmp_path / "bad.net.xml", routes=NETWORKS / "curve.rou.xml")
+    assert_one_line_error(sumo_apf("run", cfg, "--out", tmp_path / "out"), "bad.net.xml",
+                          "malformed XML")  # fmt: skip
+    assert not (tmp_path / "out" / "summary.json").exists()
+
+
 def test_step_length_not_a_multiple_of_plant_step(tmp_path):
     (tmp_path / "r.rou.xml").write_text("<routes/>")
     cfg = _cfg(tmp_path, net=NETWORKS / "curve.net.xml", step="0.055")

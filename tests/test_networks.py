@@ -333,3 +333,15 @@ def test_rebuild_reproduces_the_committed_networks(tmp_path):
             assert (tmp_path / f"{name}{suffix}").read_text() == (
                 NET_DIR / f"{name}{suffix}"
             ).read_text()
+
+
+def test_a_network_is_read_once_per_file_version(tmp_path):
+    """sumolib's graph is cyclic garbage once dropped: runs on one file share one read."""
+    from sumo_apf.sumo.network import read_net
+
+    path = tmp_path / "n.net.xml"
+    path.write_bytes((Path(__file__).parents[1] / "networks" / "straight.net.xml").read_bytes())
+    first = read_net(path)
+    assert read_net(path) is first
+    path.write_bytes(path.read_bytes() + b"\n")  # a new version of the file is read anew
+    assert read_net(path) is not first

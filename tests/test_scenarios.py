@@ -135,6 +135,14 @@ speed_kmh = 20.0
         (("end = 10.0", 'end = 10.0\n[config]\n"mpc.nope" = 1'), "unknown configuration key"),
         (("lane = 0\ndistance", "lane = 5\ndistance"), "lane 5 does not exist"),
         (
+            ("end = 10.0", 'end = 10.0\n[config]\n"timing.controller_dt" = 0.015'),
+            "timing.controller_dt = 0.015 s is not a whole multiple of timing.plant_dt",
+        ),
+        (
+            ("end = 10.0", 'end = 10.0\n[config]\n"mpc.q_lateral" = -1.0'),
+            "mpc.q_lateral = -1.0: expected a value >= 0",
+        ),
+        (
             ("speed_kmh = 20.0", "speed_kmh = 130.0"),
             "obstacles[0].speed_kmh = 130.0 km/h exceeds the route's speed limit of 100.0 km/h "
             "by more than ego.speed_limit_margin = 20.0 km/h",

@@ -8,6 +8,7 @@ connection from that lane to the next edge (to its reference lane when connected
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -49,12 +50,24 @@ def check_speed(what: str, speed: float, limit: float, margin: float) -> None:
 
 
 def read_net(path: Path) -> sumolib.net.Net:
+    """The network of ``path``, read once per file version (read-only: do not modify).
+
+    Why cached: sumolib's graph is cyclic (edges, lanes, nodes and connections point at
+    each other), so a graph read per run is garbage only a full collection frees; a
+    process doing many runs on one network (a batch worker, the soak) keeps one.
+    """
     if not path.is_file():
         raise InputError(f"{path}: network file does not exist")
+    stat = path.stat()
     try:
-        return sumolib.net.readNet(str(path), withInternal=True)
+        return _read_net(str(path.resolve()), stat.st_mtime_ns, stat.st_size)
     except Exception as exc:  # sumolib raises SAX/Expat errors of several types
         raise InputError(f"{path}: cannot read SUMO network ({exc})") from exc
+
+
+@lru_cache(maxsize=8)
+def _read_net(path: str, _mtime_ns: int, _size: int) -> sumolib.net.Net:
+    return sumolib.net.readNet(path, withInternal=True)
 
 
 def _drivable_lanes(edge, vclass: str) -> list:
