@@ -43,24 +43,29 @@ from sumo_apf.qp import PersistentQp, QpResult, csc_entries, default_settings
 _OUTPUTS = [IDX_PSI, IDX_Y]  # rows of C: the outputs [psi, Y] of the state
 
 
+# [-] clarabel's gap and feasibility tolerances for the MPC (its default: 1e-8)
+SOLVER_TOLERANCE = 1e-7
+
+
 def solver_settings() -> clarabel.DefaultSettings:
     """clarabel settings of the MPC: ``qp.default_settings`` without equilibration and
-    without iterative refinement, clarabel's default tolerances.
+    without iterative refinement, tolerances ``SOLVER_TOLERANCE``.
 
-    This QP is small and well scaled. Equilibration is redone on every data update and
-    refinement nearly doubles each solve; without both a solve takes ~0.45 ms instead
-    of ~1.4 ms (8 instead of 10 iterations), and the optimum moves by < 1e-6 from the
-    default settings' on the recorded QPs of ``tests/data/mpc_qps.npz`` (checked by
-    ``tests/test_qp_settings.py``; measured max |dx| 1.7e-7, |delta_0| 6e-9 rad). The
-    looser tolerances used before (1e-6) moved the optimum by up to 3.4e-6.
+    The condensed QP is small and well scaled. Equilibration is redone on every data
+    update and refinement nearly doubles each solve. On the recorded QPs of
+    ``tests/data/qps_LateralMpc.npz`` (checked by ``tests/test_qp_settings.py``) these
+    settings take 6 iterations where the defaults take 16, and their minimiser is within
+    3.2e-7 of the defaults' (clarabel's 1e-8 tolerances: 8 iterations, 1.5e-7; 1e-6:
+    5 iterations but 9.6e-7, too close to the 1e-6 the test allows).
 
     Without equilibration a badly scaled problem (e.g. full opposite yaw rate at 34 m/s)
-    can run out of iterations, ~2 % of random extreme problems and none along the paper
-    scenarios; ``LateralMpc`` then re-solves that tick with ``qp.default_settings``.
+    could run out of iterations; ``LateralMpc`` then re-solves that tick with
+    ``qp.default_settings``.
     """
     s = default_settings()
     s.equilibrate_enable = False
     s.iterative_refinement_enable = False
+    s.tol_gap_abs = s.tol_gap_rel = s.tol_feas = SOLVER_TOLERANCE
     return s
 
 
