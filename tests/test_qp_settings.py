@@ -3,7 +3,9 @@
 ``tests/data/qps_<owner>.npz`` hold QPs recorded along the paper scenarios S1 and S3
 by ``tools/record_qps.py`` (evenly spaced over the run; one sparsity pattern per file).
 Each is solved by a fresh solver with ``qp.default_settings`` and by one persistent
-solver with the owner's tuned settings, updated in place as in a run: the same status,
+solver with the owner's tuned settings, built from the data the run's solver was built
+with (clarabel equilibrates once, then keeps that scaling) and updated in place as in
+the run: the same status,
 the same optimal objective (relative 1e-6) and, for the lateral MPC, the same
 minimiser (1e-6). The speed QPs' end-of-horizon states are ill-conditioned in the
 solver's sense: clarabel's own defaults, updated in place, differ from a fresh solve
@@ -35,9 +37,11 @@ STATES = 2 * SpeedPlanParams().horizon  # [-] speed QPs: [s_k or Dds_k, v_k or D
 
 
 def _load(owner: str):
+    """The recorded QPs, with P and A holding the data the run's solver was built with:
+    clarabel equilibrates once, from those, and keeps that scaling through updates."""
     z = np.load(DATA / f"qps_{owner}.npz")
-    P = sp.csc_matrix((z["P_data"][0], z["P_indices"], z["P_indptr"]), shape=tuple(z["shape_P"]))
-    A = sp.csc_matrix((z["A_data"][0], z["A_indices"], z["A_indptr"]), shape=tuple(z["shape_A"]))
+    P = sp.csc_matrix((z["P_built"], z["P_indices"], z["P_indptr"]), shape=tuple(z["shape_P"]))
+    A = sp.csc_matrix((z["A_built"], z["A_indices"], z["A_indptr"]), shape=tuple(z["shape_A"]))
     return P, A, int(z["n_eq"]), z["P_data"], z["A_data"], z["q"], z["b"]
 
 

@@ -191,8 +191,8 @@ def qp_floor(repeats: int = 5) -> dict[str, dict]:
     for owner, make in settings.items():
         z = dict(np.load(ROOT / "tests" / "data" / f"qps_{owner}.npz"))  # in memory
         shape_P, shape_A = tuple(z["shape_P"]), tuple(z["shape_A"])
-        P = sp.csc_matrix((z["P_data"][0], z["P_indices"], z["P_indptr"]), shape=shape_P)
-        A = sp.csc_matrix((z["A_data"][0], z["A_indices"], z["A_indptr"]), shape=shape_A)
+        P = sp.csc_matrix((z["P_built"], z["P_indices"], z["P_indptr"]), shape=shape_P)
+        A = sp.csc_matrix((z["A_built"], z["A_indices"], z["A_indptr"]), shape=shape_A)
         qp = PersistentQp(P, A, n_eq=int(z["n_eq"]), settings=make())
         both, solve = [], []
         for _ in range(repeats):

@@ -36,12 +36,14 @@ def main() -> None:
     args = ap.parse_args()
 
     owners: dict[int, str] = {}
+    built: dict[int, tuple] = {}  # the P and A data each solver was built with
     seen: dict[str, int] = defaultdict(int)
     kept: dict[str, list] = defaultdict(list)
     init, solve = qp.PersistentQp.__init__, qp.PersistentQp.solve
 
     def recording_init(self, *a, **kw):
         init(self, *a, **kw)
+        built[id(self)] = (self.P_pattern.data.copy(), self.A_pattern.data.copy())
         caller = sys._getframe(1)  # the object (or function) building this QP
         owner = caller.f_locals.get("self")
         owners[id(self)] = type(owner).__name__ if owner is not None else caller.f_code.co_name
@@ -76,6 +78,7 @@ def main() -> None:
             P_indptr=first.P_pattern.indptr, P_indices=first.P_pattern.indices,
             A_indptr=first.A_pattern.indptr, A_indices=first.A_pattern.indices,
             shape_P=first.P_pattern.shape, shape_A=first.A_pattern.shape, n_eq=first.n_eq,
+            P_built=built[id(first)][0], A_built=built[id(first)][1],
             P_data=np.stack([r[1] for r in rows]), A_data=np.stack([r[2] for r in rows]),
             q=np.stack([r[3] for r in rows]), b=np.stack([r[4] for r in rows]),
         )  # fmt: skip
