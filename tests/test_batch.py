@@ -91,14 +91,14 @@ def test_incomplete_run_is_redone(done, tmp_path):
 
 
 def test_failing_run_is_recorded_and_others_complete(tmp_path):
-    # planner_dt 0.055 s passes the study's value checks but the run refuses it (not a
-    # whole multiple of the 10 ms plant step)
-    study = tiny(tmp_path, 'seed = [1]\nplanner = ["sumo"]\n"timing.planner_dt" = [0.05, 0.055]\n')
+    # 50 m/s passes the study's value checks (any speed >= 0 is a valid setting) but the
+    # run refuses it: the straight road is limited to 100 km/h (+ 20 km/h margin)
+    study = tiny(tmp_path, 'seed = [1]\nplanner = ["apf"]\n"ego.desired_speed" = [19.0, 50.0]\n')
     table = run_batch(load_study(study), tmp_path / "out", workers=2, progress=False)
-    by = dict(zip(table["timing.planner_dt"], table["status"], strict=True))
-    assert by == {0.05: "complete", 0.055: "failed"}
+    by = dict(zip(table["ego.desired_speed"], table["status"], strict=True))
+    assert by == {19.0: "complete", 50.0: "failed"}
     reason = table.loc[table["status"] == "failed", "reason"].iloc[0]
-    assert "timing.planner_dt" in reason and "\n" not in reason
+    assert "ego.desired_speed = 180.0 km/h exceeds" in reason and "\n" not in reason
 
 
 def test_ego_that_never_departs_fails_with_its_reason(tmp_path):

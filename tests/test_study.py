@@ -64,6 +64,7 @@ def test_run_ids_are_stable_and_follow_the_inputs(tmp_path):
         ('[sweep]\n"apf.step_length" = [-1.0]\n', "expected a value >= 0"),
         ('[sweep]\nplanner = ["magic"]\n', "sweep.planner value 'magic'"),
         ("[sweep]\nscale = [0]\n", "sweep.scale value 0: expected a number > 0"),
+        ('[sweep]\n"timing.planner_dt" = [0.055]\n', "is not a whole multiple of timing.plant_dt"),
         ("[sweep]\nseed = { start = 1 }\n", "sweep.seed"),
         ("[sweep]\nseed = [1.5]\n", "sweep.seed value 1.5"),
         ("[sweep]\nseed = [1, 1]\n", "repeated values"),
