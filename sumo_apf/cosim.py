@@ -170,6 +170,7 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
         stage = dict.fromkeys(_LOOP_STAGES, 0.0)  # [s] wall-clock sums of the loop's stages
         ticks = 0
         traffic = bridge.neighbours(line, layout)
+        _log_traffic(traffic_log, t0, traffic)  # what the first ticks see, for the metrics
         try:
             while True:
                 c0 = clock()

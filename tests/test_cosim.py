@@ -115,6 +115,9 @@ def test_same_seed_gives_identical_outputs(tmp_path_factory):
     traffic = [pd.read_parquet(out / "traffic.parquet") for *_, out in runs]
     assert len(traffic[0]) > 0
     pd.testing.assert_frame_equal(*traffic, check_exact=True)
+    # the traffic the first ticks plan with is logged too: no gap-less first rows
+    assert traffic[0]["t"].min() == a["t"].min()
+    assert np.isfinite(a["gap_m"].iloc[0])
     # The summaries as written, apart from wall-clock figures, are identical too.
     summaries = [json.loads((out / "summary.json").read_text()) for *_, out in runs]
     assert set(WALL_CLOCK_KEYS) <= set(summaries[0])
