@@ -186,6 +186,9 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 stage["ego"] += c1 - c0
                 stage["sumo_io"] += c2 - c1
                 stage["sumo_step"] += c3 - c2
+                # before the ego check: a teleport may be what took the ego out
+                for vid in api.simulation.getStartingTeleportIDList():
+                    teleports.append({"t": t, "id": vid})
                 if not bridge.ego_present():
                     ended_by = bridge.why_ego_left()
                     break
@@ -202,8 +205,6 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 sumo_collisions.update(
                     t, {_other(c, request.ego_id): {"type": c["type"]} for c in bridge.collisions()}
                 )
-                for vid in api.simulation.getStartingTeleportIDList():
-                    teleports.append({"t": t, "id": vid})
                 for vid in bridge.vanished(perceived, traffic.ids):
                     removed.append({"t": t, "id": vid})
                 c7 = clock()

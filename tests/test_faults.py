@@ -214,6 +214,24 @@ def test_ego_teleported_by_sumo_is_recorded_and_the_run_goes_on(teleport_run):
     assert summary["collisions"] == 0 and summary["sumo_collisions"] == 0
 
 
+def test_ego_teleported_past_the_end_of_its_route_is_not_a_completed_route(tmp_path):
+    """On the last edge a jam teleport takes the ego off its route: SUMO lists it as
+    arrived as well, but it never drove there."""
+    net = build_net(tmp_path, [("e", 1000.0, 1)])
+    vehicles = """
+        <vehicle id="blocker" type="car" depart="0" departPos="300"><route edges="e"/>
+            <stop lane="e_0" endPos="305" duration="1000"/></vehicle>
+        <vehicle id="ego" type="ego_type" depart="0" departPos="180" departSpeed="10">
+            <route edges="e"/></vehicle>"""
+    cfg = write_cfg(tmp_path, net, vehicles, '<processing><time-to-teleport value="2"/></processing>')
+    summary = run(RunRequest(sumocfg=cfg, out_dir=tmp_path / "out", end=40.0))
+    assert summary["status"] == "aborted", summary["ended_by"]
+    assert summary["ended_by"] == "ego teleported by SUMO"
+    assert summary["ego_teleported"] and not summary["route_completed"]
+    _, traj, _ = read_outputs(tmp_path / "out")
+    assert traj["s"].iloc[-1] < 400.0  # it stopped behind the blocker, far from the end
+
+
 # -- 3. routes too short to drive ----------------------------------------------------------
 
 
@@ -289,4 +307,5 @@ def test_desired_speed_far_above_the_road_limit_is_refused(tmp_path):
     assert "\n" not in message
     assert not (out / "summary.json").exists()
     ok = with_overrides(default_config(), {"ego.desired_speed": 115.0 / 3.6})
-    assert run(RunRequest(NETWORKS / "straight.sumocfg", tmp_path / "ok", end=2.0, config=ok))
+    summary = run(RunRequest(NETWORKS / "straight.sumocfg", tmp_path / "ok", end=2.0, config=ok))
+    assert summary["status"] == "complete"

@@ -77,12 +77,15 @@ class SumoBridge:
                 raise
 
     def why_ego_left(self) -> str:
-        """Why the ego is gone after a step: its route ended, a teleport, or a removal."""
+        """Why the ego is gone after a step: a teleport, its route ended, or a removal.
+
+        A teleport first: one past the end of the route also lists the ego as arrived,
+        but it did not drive there (a jam behind a stopped car on the last edge)."""
         sim = self.api.simulation
-        if self.ego_id in sim.getArrivedIDList():
-            return "route completed"
         if self.ego_id in sim.getStartingTeleportIDList():
             return "ego teleported by SUMO"
+        if self.ego_id in sim.getArrivedIDList():
+            return "route completed"
         return "ego removed from the simulation"
 
     def route_ahead(self) -> float:
