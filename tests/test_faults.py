@@ -223,7 +223,8 @@ def test_ego_teleported_past_the_end_of_its_route_is_not_a_completed_route(tmp_p
             <stop lane="e_0" endPos="305" duration="1000"/></vehicle>
         <vehicle id="ego" type="ego_type" depart="0" departPos="180" departSpeed="10">
             <route edges="e"/></vehicle>"""
-    cfg = write_cfg(tmp_path, net, vehicles, '<processing><time-to-teleport value="2"/></processing>')
+    teleport_after_2s = '<processing><time-to-teleport value="2"/></processing>'
+    cfg = write_cfg(tmp_path, net, vehicles, teleport_after_2s)
     summary = run(RunRequest(sumocfg=cfg, out_dir=tmp_path / "out", end=40.0))
     assert summary["status"] == "aborted", summary["ended_by"]
     assert summary["ended_by"] == "ego teleported by SUMO"
