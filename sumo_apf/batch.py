@@ -8,8 +8,11 @@ worker that dies (a crash in SUMO), is recorded (``timeout`` / ``failed`` with t
 reason), its worker is killed and replaced, and the other runs go on. An exception
 inside a run is recorded as ``failed`` with its one-line message; the worker lives on,
 its memory flat over any number of runs (a full garbage collection after each run).
-Ctrl-C is the parent's alone (the workers ignore SIGINT): it kills the runs under way,
-writes runs.parquet with the finished ones and raises ``BatchInterrupted``.
+Ctrl-C is the parent's alone (the workers ignore SIGINT): it kills the local runs under
+way, writes runs.parquet with the finished ones and raises ``BatchInterrupted``. On a
+Dask cluster it closes the client; tasks already running there finish or time out on
+their own (a resumed batch skips the ones that completed). A worker that dies while
+idle is replaced and its next run handed to the new one.
 
 With a Dask scheduler each run is one task keyed ``sumo-apf-<run id>`` (a key the
 scheduler already holds is not computed again), and the task runs the simulation in a
@@ -272,6 +275,15 @@ class _Worker:
         self.conn.close()
 
 
+def _sent(worker: _Worker, spec: RunSpec, out_root: Path) -> bool:
+    """Hand ``spec`` to ``worker``; False if its pipe is broken (the worker is gone)."""
+    try:
+        worker.send(spec, out_root)
+    except OSError:
+        return False
+    return True
+
+
 def run_local(specs: list[RunSpec], out_root: Path, workers: int, timeout: float | None,
               on_row) -> None:  # fmt: skip
     """Run ``specs`` on ``workers`` spawned processes; ``on_row(row)`` after each."""
@@ -284,7 +296,15 @@ def run_local(specs: list[RunSpec], out_root: Path, workers: int, timeout: float
         while queue or busy:
             while idle and queue:
                 w = idle.pop()
-                w.send(queue.pop(0), out_root)
+                if not w.process.is_alive() or not _sent(w, queue[0], out_root):
+                    # died while idle (killed, out of memory): its run goes to a new one
+                    w.kill()
+                    pool.remove(w)
+                    w = _Worker(ctx)
+                    pool.append(w)
+                    idle.append(w)
+                    continue
+                queue.pop(0)
                 busy.append(w)
             now = time.perf_counter()
             wait_for = None

@@ -365,3 +365,25 @@ def test_stats_by_planner_on_hand_made_table(tmp_path, capsys):
     assert main(["stats", str(tmp_path), "--plot"]) == 0
     assert (tmp_path / "figures" / "min_ttc_cdf.png").is_file()
     assert (tmp_path / "figures" / "collision_rate_vs_demand.png").is_file()
+
+
+@pytest.mark.sumo
+def test_a_worker_that_dies_while_idle_is_replaced_and_its_next_run_done(tmp_path):
+    """Killed between runs (out of memory, an operator): the run it was about to get
+    goes to a fresh worker; nothing is recorded as failed."""
+    import multiprocessing
+
+    from sumo_apf.batch import run_local
+
+    study = load_study(tiny(tmp_path, 'seed = [1, 2]\nplanner = ["sumo"]\n'))
+    rows = []
+
+    def kill_the_idle_worker(row):
+        rows.append(row)
+        if len(rows) == 1:
+            for child in multiprocessing.active_children():
+                child.kill()
+                child.join(5)
+
+    run_local(list(study.runs), tmp_path / "out", 1, None, kill_the_idle_worker)
+    assert [r["status"] for r in rows] == ["complete", "complete"]

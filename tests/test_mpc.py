@@ -23,7 +23,7 @@ from hypothesis import strategies as st
 from sumo_apf.config import LateralMpcParams, VehicleParams
 from sumo_apf.control import bicycle
 from sumo_apf.control.mpc import LateralMpc, LateralProblem
-from sumo_apf.qp import default_settings
+from sumo_apf.qp import QpResult, default_settings
 
 VEH = VehicleParams()
 PARAMS = LateralMpcParams()
@@ -281,9 +281,9 @@ def simulated_outputs(speed: float, x0: np.ndarray, prev: float, du: np.ndarray)
     return np.array(out)
 
 
-def sparse_form_steer(speed: float, problem: LateralProblem) -> float:
-    """delta_0 of eqs 28-30 posed the textbook way, states as variables and the
-    dynamics as equalities, assembled with loops and solved with default settings."""
+def sparse_form_solution(speed: float, problem: LateralProblem) -> tuple[np.ndarray, float]:
+    """(Du_0 .. Du_{Nc-1}, eps) of eqs 28-30 posed the textbook way, states as variables
+    and the dynamics as equalities, assembled with loops, solved with default settings."""
     p, veh = PARAMS, VEH
     n, nc, nx = p.horizon, p.control_horizon, bicycle.N_STATES
     Ad, Bd = bicycle.euler_matrices(veh, speed, DT, p)
@@ -340,7 +340,8 @@ def sparse_form_steer(speed: float, problem: LateralProblem) -> float:
     P_upper = sp.csc_matrix(np.triu(P))
     sol = clarabel.DefaultSolver(P_upper, q, A, b, cones, default_settings()).solve()
     assert str(sol.status) == "Solved"
-    return prev + sol.x[iu]
+    x = np.array(sol.x)
+    return x[iu:ie], float(x[ie])
 
 
 @pytest.mark.parametrize("speed", [0.0, 7.0, 25.0, 40.0])
@@ -355,20 +356,46 @@ def test_condensed_prediction_matches_the_model_stepped_tick_by_tick(speed: floa
     np.testing.assert_allclose(theta @ du + c, expected, rtol=1e-10, atol=1e-12)
 
 
+RAMP = np.linspace(0.0, 1.0, PARAMS.horizon)
+AT_REST = {"vy": 0.0, "yaw_rate": 0.0, "heading": 0.0, "lateral": 0.0, "steer": 0.0}
+
+
 @pytest.mark.parametrize(
-    "speed, changes",
+    "speed, changes, regime",
     [
-        (20.0, {}),
-        (8.0, {"y_ref": np.linspace(0.0, 1.5, PARAMS.horizon)}),  # a lane change
-        (30.0, {"y_ref": np.full(PARAMS.horizon, 30.0)}),  # slack and rate limit active
-        (25.0, {"steer": 0.495, "psi_ref": np.full(PARAMS.horizon, 0.3)}),  # steer limit
+        (20.0, {**AT_REST, "y_ref": 0.02 * RAMP}, "interior"),  # no bound active
+        (
+            12.0,
+            {**AT_REST, "y_ref": 0.05 * RAMP, "psi_ref": np.full(PARAMS.horizon, 0.004)},
+            "interior",
+        ),
+        (8.0, {"y_ref": 1.5 * RAMP}, "rate"),  # a lane change: the rate limit binds
+        (30.0, {"y_ref": np.full(PARAMS.horizon, 30.0)}, "slack"),  # output bounds soften
+        (25.0, {"steer": 0.495, "psi_ref": np.full(PARAMS.horizon, 0.3)}, "rate"),
     ],
 )
-def test_condensed_optimum_equals_the_sparse_form(speed: float, changes: dict) -> None:
+def test_condensed_optimum_equals_the_sparse_form(speed, changes, regime) -> None:
+    """The whole minimiser (every move and the slack), not just the command applied."""
     problem = nominal(speed=speed, **changes)
-    cmd = LateralMpc(VEH, PARAMS, DT).step(problem)
-    assert cmd.ok
-    assert cmd.steer == pytest.approx(sparse_form_steer(speed, problem), abs=1e-6)
+    mpc = LateralMpc(VEH, PARAMS, DT)
+    assert mpc.step(problem).ok
+    Ad, Bd = bicycle.euler_matrices(VEH, speed, DT, PARAMS)
+    x0 = np.array([problem.vy, problem.heading, problem.yaw_rate, problem.lateral])
+    ref = np.column_stack([problem.psi_ref, problem.y_ref]).ravel()
+    P_data, A_data, q, b = mpc._fill(Ad, Bd, x0, problem.steer, ref)
+    # clarabel's defaults on both forms: this compares the formulations
+    # (tests/test_qp_settings.py compares the tuned settings with the defaults)
+    res = mpc._default_solver(P_data, A_data).solve(q, b)
+    du, eps = sparse_form_solution(speed, problem)
+    np.testing.assert_allclose(res.x[:-1], du, atol=1e-6)
+    assert res.x[-1] == pytest.approx(eps, abs=1e-5)  # an unused slack is 0 to ~1e-6 only
+    rate = VEH.max_steer_rate * DT
+    if regime == "interior":
+        assert np.max(np.abs(du)) < 0.9 * rate and eps < 1e-6
+    elif regime == "rate":
+        assert np.max(np.abs(du)) > rate - 1e-6
+    else:
+        assert eps > 1.0
 
 
 def test_pattern_fixed_across_speeds() -> None:
@@ -414,3 +441,20 @@ def test_rejects_bad_construction() -> None:
         LateralMpc(VEH, PARAMS, 0.0)
     with pytest.raises(ValueError):
         LateralMpc(VEH, dataclasses.replace(PARAMS, control_horizon=PARAMS.horizon + 1), DT)
+
+
+def test_a_failed_fast_solve_is_solved_again_with_the_defaults(monkeypatch) -> None:
+    """The fast settings can run out of iterations on an extreme problem; that tick is
+    re-solved by a default-settings solver built from its own data, not a fallback."""
+    problem = nominal(y_ref=np.linspace(0.0, 1.5, PARAMS.horizon))
+    expected = LateralMpc(VEH, PARAMS, DT).step(problem)
+    mpc = LateralMpc(VEH, PARAMS, DT)
+    monkeypatch.setattr(
+        mpc._qp,
+        "solve",
+        lambda *a, **k: QpResult(np.full(mpc._qp.n, np.nan), "MaxIterations", 0.0, 100),
+    )
+    cmd = mpc.step(problem)
+    assert cmd.ok and mpc.failures == 0
+    assert cmd.status == "Solved" and cmd.iterations > 100  # both solves counted
+    assert cmd.steer == pytest.approx(expected.steer, abs=1e-6)

@@ -136,8 +136,6 @@ class LateralMpc:
         self._qp = PersistentQp(
             sp.csc_matrix(H), sp.csc_matrix(A), n_eq=0, settings=solver_settings()
         )
-        self._robust_args = (sp.csc_matrix(H), sp.csc_matrix(A))
-        self._robust: PersistentQp | None = None
         self._P_at = csc_entries(self._qp.P_pattern)
         self._A_at = csc_entries(self._qp.A_pattern)
 
@@ -172,9 +170,7 @@ class LateralMpc:
         P_data, A_data, q, b = self._fill(Ad, Bd, x0, prev, ref)
         res = self._qp.solve(q, b, P_data=P_data, A_data=A_data)
         if not res.ok and res.status != "NonFinite":
-            if self._robust is None:
-                self._robust = PersistentQp(*self._robust_args)
-            retry = self._robust.solve(q, b, P_data=P_data, A_data=A_data)
+            retry = self._default_solver(P_data, A_data).solve(q, b)
             res = QpResult(
                 retry.x, retry.status, res.solve_time + retry.solve_time,
                 res.iterations + retry.iterations,
@@ -227,6 +223,14 @@ class LateralMpc:
         b[o : o + nc] -= prev  # prev + lower Du <= delta_max
         b[o + nc : o + 2 * nc] += prev  # -(prev + lower Du) <= delta_max
         return H[self._P_at], A[self._A_at], q, b
+
+    def _default_solver(self, P_data: np.ndarray, A_data: np.ndarray) -> PersistentQp:
+        """A solver with clarabel's defaults built from this tick's data: clarabel
+        equilibrates once, at construction, so a solver built for other data would
+        carry a scaling that fits this problem no better than none."""
+        P, A = self._qp.P_pattern.copy(), self._qp.A_pattern.copy()
+        P.data, A.data = P_data, A_data
+        return PersistentQp(P, A)
 
     def _fallback(
         self, previous: float, status: str, solve_time: float, iterations: int = 0

@@ -723,6 +723,8 @@ class CarFollowingMpc:
 
         if follow == self._loaded:
             P_data = A_data = None  # unchanged: clarabel's update costs ~50 ns an entry
+        else:
+            self._loaded = None  # unknown until the update below has surely happened
         res = self._qp.solve(q, b, P_data=P_data, A_data=A_data)
         if res.status != "NonFinite":  # (non-finite data never reach the solver)
             self._loaded = follow

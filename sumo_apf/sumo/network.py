@@ -40,8 +40,9 @@ def speed_limit(net, edge_ids: list[str], vclass: str = "passenger") -> float:
 
 
 def check_speed(what: str, speed: float, limit: float, margin: float) -> None:
-    """Refuse ``speed`` [m/s] above the road's ``limit`` by more than ``margin``."""
-    if speed > limit + margin:
+    """Refuse ``speed`` [m/s] above the road's ``limit`` by more than ``margin``
+    (``limit`` 0: none known, nothing to check)."""
+    if limit > 0 and speed > limit + margin:
         raise InputError(
             f"{what} = {speed * 3.6:.1f} km/h exceeds the route's speed limit of "
             f"{limit * 3.6:.1f} km/h by more than ego.speed_limit_margin = "
@@ -58,15 +59,16 @@ def read_net(path: Path) -> sumolib.net.Net:
     """
     if not path.is_file():
         raise InputError(f"{path}: network file does not exist")
-    stat = path.stat()
+    st = path.stat()
     try:
-        return _read_net(str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+        return _read_net(str(path.resolve()), st.st_ino, st.st_mtime_ns, st.st_ctime_ns, st.st_size)
     except Exception as exc:  # sumolib raises SAX/Expat errors of several types
         raise InputError(f"{path}: cannot read SUMO network ({exc})") from exc
 
 
 @lru_cache(maxsize=8)
-def _read_net(path: str, _mtime_ns: int, _size: int) -> sumolib.net.Net:
+def _read_net(path: str, *_version: int) -> sumolib.net.Net:
+    """``_version``: the file's inode, times and size; any change reads it anew."""
     return sumolib.net.readNet(path, withInternal=True)
 
 
