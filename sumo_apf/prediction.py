@@ -1,8 +1,8 @@
-"""Prediction matrices of linear discrete-time models, for the condensed MPCs.
+"""Prediction matrices of linear discrete-time models, for the condensed MPC.
 
 For x_{k+1} = A x_k + B u_k with the input held after N_c moves (u_k = u_{min(k,
 N_c-1)}, the paper's MPC convention) every predicted output is affine in the moves.
-Both helpers are batched products and index arrays: no loop over the horizon.
+Both are built without a loop over the horizon; only the MPC uses them now.
 """
 
 from __future__ import annotations
@@ -39,14 +39,3 @@ def held_input_map(n: int, n_moves: int) -> np.ndarray:
     m = np.arange(n)[None, None, :]
     last = j == n_moves - 1
     return np.where(last, m <= k - n_moves, m == k - 1 - j).astype(float)
-
-
-def held_input_response(pulse: np.ndarray, n_moves: int) -> np.ndarray:
-    """(N, r, n_moves * p) response of the outputs at steps 1..N to each of ``n_moves``
-    moves of a p-dimensional input (``held_input_map``), from the pulse response
-    ``pulse`` (N, r, p), pulse[m] = C A^m B. Columns are ordered move by move, so with
-    n_moves = N and B = I this maps a disturbance sequence w_0 .. w_{N-1}, flattened.
-    """
-    n, r, p = pulse.shape
-    out = np.einsum("kjm,mrp->krjp", held_input_map(n, n_moves), pulse)
-    return out.reshape(n, r, n_moves * p)

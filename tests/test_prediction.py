@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from sumo_apf.prediction import held_input_response, matrix_powers
+from sumo_apf.prediction import held_input_map, matrix_powers
 
 A = np.array([[0.9, 0.1, 0.0], [-0.2, 1.01, 0.05], [0.0, 0.3, 0.97]])
 B = np.array([[0.0, 1.0], [0.5, 0.0], [0.1, -0.2]])
@@ -17,7 +17,7 @@ def test_matrix_powers_by_doubling():
 
 
 @pytest.mark.parametrize("n, n_moves", [(12, 1), (12, 4), (12, 12), (3, 3)])
-def test_held_input_response_matches_stepping(n, n_moves):
+def test_held_input_map_matches_stepping(n, n_moves):
     rng = np.random.default_rng(n + n_moves)
     moves = rng.normal(size=(n_moves, B.shape[1]))
     x, outputs = np.zeros(3), []
@@ -25,5 +25,7 @@ def test_held_input_response_matches_stepping(n, n_moves):
         x = A @ x + B @ moves[min(k, n_moves - 1)]
         outputs.append(C @ x)
     pulse = C @ matrix_powers(A, n)[:-1] @ B  # (n, 2, 2): C A^m B
-    theta = held_input_response(pulse, n_moves)
-    np.testing.assert_allclose(theta @ moves.ravel(), np.array(outputs), rtol=1e-12, atol=1e-14)
+    response = np.einsum("kjm,mrp->krjp", held_input_map(n, n_moves), pulse)  # (n, 2, moves, 2)
+    np.testing.assert_allclose(
+        response.reshape(n, 2, -1) @ moves.ravel(), np.array(outputs), rtol=1e-12, atol=1e-14
+    )

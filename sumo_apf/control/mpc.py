@@ -125,6 +125,7 @@ class LateralMpc:
         H[:nc, nc] = H[nc, :nc] = 0.0  # eps is decoupled
         self._H = np.zeros_like(H)
         self._H[nc, nc] = 2.0 * params.slack_weight
+        self._move_cost = 2.0 * params.r_steer_rate * np.eye(nc)  # the R sum Du^2 block of H
         A = np.zeros((2 * n_out + 4 * nc + 1, nc + 1))
         A[:n_out, :nc] = 1.0
         A[n_out : 2 * n_out, :nc] = 1.0
@@ -209,7 +210,7 @@ class LateralMpc:
         weighted = theta.T * self._weights  # Theta' W
         H = self._H
         H[:nc, :nc] = 2.0 * (weighted @ theta)
-        H[:nc, :nc] += 2.0 * self.params.r_steer_rate * np.eye(nc)
+        H[:nc, :nc] += self._move_cost
         A = self._A
         A[:n_out, :nc] = theta
         A[n_out : 2 * n_out, :nc] = -theta
