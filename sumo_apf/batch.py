@@ -6,8 +6,10 @@ one simulation at a time, sent over a pipe; the parent waits on the pipes and th
 processes' sentinels with a deadline per run. A run past its wall-clock timeout, or a
 worker that dies (a crash in SUMO), is recorded (``timeout`` / ``failed`` with the
 reason), its worker is killed and replaced, and the other runs go on. An exception
-inside a run is recorded as ``failed`` with its one-line message; the worker lives on,
-its memory flat over any number of runs (a full garbage collection after each run).
+inside a run is recorded as ``failed`` with its one-line message, and so is a run that
+ended ``aborted`` or ``failed`` (left the road, lost control: the reason says where and
+when, ``sumo_apf.outcome.describe``). The worker lives on, its memory flat over any
+number of runs (a full garbage collection after each run).
 Ctrl-C is the parent's alone (the workers ignore SIGINT): it kills the local runs under
 way, writes runs.parquet with the finished ones and raises ``BatchInterrupted``. On a
 Dask cluster it closes the client; tasks already running there finish or time out on
@@ -149,7 +151,11 @@ def _execute(spec: RunSpec, folder: Path) -> tuple[str, str, dict | None]:
         reason = f"{type(exc).__name__}: {exc}".splitlines()[0]
         _write_failure(folder, "failed", reason, traceback.format_exc())
         return "failed", reason, None
-    if summary.get("status") != "complete":
+    if summary.get("status") == "failed":  # left the road / lost control: where and when
+        from sumo_apf.outcome import describe
+
+        return "failed", describe(summary), summary
+    if summary.get("status") != "complete":  # aborted (the ego taken out mid-route) or any other
         return "failed", f"run ended {summary.get('ended_by')!r}", summary
     return "complete", "", summary
 

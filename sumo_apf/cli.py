@@ -2,7 +2,9 @@
 ``sumo-apf batch STUDY.toml --out DIR``, ``sumo-apf stats``, ``plot``, ``hazard-map``.
 
 Bad input is one line on stderr and exit code 2; Ctrl-C leaves the run marked
-incomplete and exits 130.
+incomplete and exits 130. A run that failed (``"status": "failed"``: the ego left the
+road or lost control) prints its summary, then one line on stderr naming the reason,
+where and when, and exits 1.
 """
 
 from __future__ import annotations
@@ -120,6 +122,11 @@ def _cmd_run(args: argparse.Namespace) -> int:
     finally:
         progress.close()
     _print_summary(summary, request.out_dir)
+    if summary.get("status") == "failed":
+        from sumo_apf.outcome import describe
+
+        print(f"sumo-apf: run failed: {describe(summary)}", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -252,6 +252,34 @@ class MetricsParams:
 
 
 @dataclass(frozen=True)
+class OutcomeParams:
+    """When a run has failed: the ego left the road or lost control (``sumo_apf/outcome.py``).
+
+    Evaluation, not the paper's. The off-road rule is issue 12's. The loss-of-control
+    bounds follow the plant (``sumo_apf/vehicle.py``): a stable car has |r| <= mu g / v
+    (the tyres' lateral force bounds v r) and, from the rear axle's kinematics
+    beta = l_r r / v - alpha_r, |beta| <= l_r mu g / v^2 + the rear tyre's slip at its force
+    peak (6.1 deg with the default magic formula; the front's is 9.4 deg). Past that peak
+    the rear's force falls with slip: the car spins. Checked on the plant with steer
+    sines of 0.04-0.2 rad at 0.3-1.5 Hz and 8-36 m/s (``tests/test_outcome.py``): runs
+    that recover stay within 6.8 deg of the slip bound's base and 0.26 rad/s of mu g / v
+    for 0.3 s; spins pass both by far (|beta| 47-85 deg).
+    """
+
+    off_road_lane_share: float = 0.5  # [-] of the nearest lane's width the CG lies outside
+    # every lane (its centre more than half a lane beyond the road's edge), issue 12
+    off_road_time: float = 1.0  # [s] ... for longer than this: a run has left the road (issue 12)
+    control_time: float = 0.3  # [s] a control bound broken for longer than this: lost control;
+    # 6 SUMO steps of 50 ms, so one noisy tick does not end a run; a spin takes ~1 s to develop
+    side_slip_limit: float = 0.175  # [rad] 10 deg: |beta| above l_r mu g / v^2 + this is a spin;
+    # the rear tyre's peak slip (6.1 deg) + 4 deg, the lower end of ESC's usual 10-12 deg
+    yaw_rate_margin: float = 0.4  # [rad/s] |r| above mu g / v + this is a spin; stable sines
+    # stay within 0.26 rad/s of mu g / v (beta' of a few degrees of side slip at ~1 Hz)
+    speed_floor: float = 5.0  # [m/s] v in both bounds is at least this: finite at rest; below it
+    # the plant is (nearly) kinematic and its side slip is the geometric l_r tan(delta) / L
+
+
+@dataclass(frozen=True)
 class SimConfig:
     vehicle: VehicleParams = field(default_factory=VehicleParams)
     plant: PlantParams = field(default_factory=PlantParams)
@@ -262,6 +290,7 @@ class SimConfig:
     speed: SpeedPlanParams = field(default_factory=SpeedPlanParams)
     strategy: StrategyParams = field(default_factory=StrategyParams)
     metrics: MetricsParams = field(default_factory=MetricsParams)
+    outcome: OutcomeParams = field(default_factory=OutcomeParams)
     baseline: BaselineParams = field(default_factory=BaselineParams)
     timing: TimingParams = field(default_factory=TimingParams)
     ego: EgoParams = field(default_factory=EgoParams)
@@ -330,6 +359,7 @@ def _validate(cfg: SimConfig) -> None:
         "timing": ("plant_dt", "controller_dt", "planner_dt"),
         "plant": ("kinematic_blend_low",),
         "ego": ("perception_range", "lane_keep_preview"),
+        "outcome": ("off_road_lane_share", "side_slip_limit", "speed_floor"),
     }
     for section, names in positive.items():
         for name in names:

@@ -387,3 +387,52 @@ def test_a_worker_that_dies_while_idle_is_replaced_and_its_next_run_done(tmp_pat
 
     run_local(list(study.runs), tmp_path / "out", 1, None, kill_the_idle_worker)
     assert [r["status"] for r in rows] == ["complete", "complete"]
+
+
+# -- runs that ended failed (left the road, lost control) or aborted: fake runs ----------
+
+
+def _fake_summary(status: str, ended_by: str) -> dict:
+    """A run's summary as cosim writes it; a failed one with a real OutcomeMonitor event."""
+    from sumo_apf.config import OutcomeParams, VehicleParams
+    from sumo_apf.outcome import OutcomeMonitor
+
+    summary = {"status": status, "ended_by": ended_by, "planner": "apf", "collisions": 0,
+               "distance_m": 321.0, "mean_speed_mps": 19.0, "lane_changes": 1, "tet_s": 0.0,
+               "tit_s2": 0.0, "min_ttc_s": None, "wall_time_s": 1.0}  # fmt: skip
+    if status == "failed":
+        mon = OutcomeMonitor(OutcomeParams(), VehicleParams())
+        k = 0  # 20 m/s, the CG 2.5 m beyond the edge of a 3.2 m lane from t = 10 s on
+        while mon.update(10 + 0.05 * k, 100 + k, -8.0, 90 + k, 2.5, 1.6, 0.0, 0.0, 20.0) is None:
+            k += 1
+        summary["failure"] = mon.figures()
+    return summary
+
+
+def test_failed_and_aborted_runs_are_failed_rows_and_count_as_failed(tmp_path, monkeypatch):
+    import sumo_apf.cosim as cosim
+    from sumo_apf.batch import _summary_if_complete, execute_run, run_dir
+
+    study = load_study(tiny(tmp_path, 'seed = [1, 2, 3]\nplanner = ["apf"]\n'))
+    ends = {1: ("complete", "end time reached"), 2: ("failed", "left the road"),
+            3: ("aborted", "ego teleported")}  # fmt: skip
+
+    def fake_run(request, progress=None):  # what cosim.run does, without SUMO
+        summary = _fake_summary(*ends[request.seed])
+        (request.out_dir / "summary.json").write_text(json.dumps(summary))
+        return summary
+
+    monkeypatch.setattr(cosim, "run", fake_run)
+    out = tmp_path / "out"
+    rows = {s.seed: execute_run(s, out) for s in study.runs}
+    assert [rows[k]["status"] for k in (1, 2, 3)] == ["complete", "failed", "failed"]
+    failed = rows[2]["reason"]
+    assert failed.startswith("left the road at t = 11.05 s, s = 111.0 m (x = 121.0, y = -8.0 m)")
+    assert "off road distance 2.5 m > 1.6 m for 1.05 s since t = 10.00 s, s = 90.0 m" in failed
+    assert rows[3]["reason"] == "run ended 'ego teleported'"
+    assert rows[2]["distance_m"] == 321.0  # the failed run's figures are kept in the row
+    # only the complete run is skipped when the batch is run again
+    done = {s.seed: _summary_if_complete(run_dir(out, s.run_id)) for s in study.runs}
+    assert done[1] is not None and done[2] is None and done[3] is None
+    g = batch_table(pd.DataFrame([rows[k] for k in (1, 2, 3)]), ["planner"]).loc["apf"]
+    assert (g["runs"], g["failed"], g["mean_kmh"]) == (3, 2, pytest.approx(68.4))

@@ -127,3 +127,51 @@ def test_stats_prints_one_row_per_run(tmp_path):
     records = json.loads(sumo_apf("stats", tmp_path / "a", "--json").stdout)
     assert records[0]["min_ttc_s"] == 2.5
     assert_one_line_error(sumo_apf("stats", tmp_path / "missing"), "no summary.json")
+
+
+def _fake_run(monkeypatch, summary):
+    import sumo_apf.cosim as cosim
+
+    monkeypatch.setattr(cosim, "run", lambda request, progress=None: summary)
+
+
+def _summary(status, ended_by, failure=None):
+    out = {"status": status, "ended_by": ended_by, "simulated_duration_s": 12.3,
+           "distance_m": 240.0, "mean_speed_mps": 19.5, "collisions": 0, "sumo_collisions": 0,
+           "teleports": 0, "solver_failures": 0, "lane_changes": 1,
+           "peak_tracking_error_m": 0.4, "rms_tracking_error_m": 0.1,
+           "peak_lat_accel_mps2": 8.5, "real_time_factor": 3.0}  # fmt: skip
+    if failure is not None:
+        out["failure"] = failure
+    return out
+
+
+def test_failed_run_exits_1_with_one_line_saying_where_and_when(tmp_path, monkeypatch, capsys):
+    from sumo_apf.cli import main
+    from sumo_apf.config import OutcomeParams, VehicleParams
+    from sumo_apf.outcome import OutcomeMonitor
+
+    mon = OutcomeMonitor(OutcomeParams(), VehicleParams())
+    k = 0  # a spin at 20 m/s from t = 11.9 s: side slip 30 deg
+    while mon.update(11.9 + 0.05 * k, 200 + k, 4.0, 230 + k, 0.0, 1.6, 0.5, -0.5236, 20.0) is None:
+        k += 1
+    _fake_run(monkeypatch, _summary("failed", "lost control", mon.figures()))
+    code = main(["run", str(NETWORKS / "straight.sumocfg"), "--out", str(tmp_path / "o")])
+    out, err = capsys.readouterr()
+    assert code == 1
+    assert "failed (lost control)" in out and "collisions" in out  # the summary is printed
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in err
+    assert lines[0].startswith("sumo-apf: run failed: lost control at t = 12.25 s, s = 237.0 m")
+    assert "side slip 0.524 rad (30.0 deg) > " in lines[0] and "since t = 11.90 s" in lines[0]
+
+
+def test_complete_and_aborted_runs_exit_0(tmp_path, monkeypatch, capsys):
+    from sumo_apf.cli import main
+
+    for status, ended_by in (("complete", "route completed"), ("aborted", "ego teleported")):
+        _fake_run(monkeypatch, _summary(status, ended_by))
+        assert (
+            main(["run", str(NETWORKS / "straight.sumocfg"), "--out", str(tmp_path / status)]) == 0
+        )
+        assert capsys.readouterr().err == ""
