@@ -93,6 +93,12 @@ class LateralMpcParams:
     max_lateral_error: float = 1.0  # [m] soft bound |Y - Y_ref|
     max_heading_error: float = 0.3  # [rad] soft bound |psi - psi_ref|
     min_speed: float = 5.0  # [m/s] model speed floor; Euler at 20 ms is non-monotone below ~4.3
+    # [-] of mu g the steering bound allows in a steady turn (bicycle.friction_steer_limit):
+    # above the planner's 0.8 (ApfParams.lateral_accel_share) so a planned path stays trackable
+    steer_friction_share: float = 0.9
+    # [m] E: the tracker hands the MPC a lateral error e as E tanh(e / E), so from far off
+    # it closes in at a bounded heading instead of diving at the steering bound (overshoot)
+    approach_lateral_error: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -243,6 +249,27 @@ class EgoParams:
 
 
 @dataclass(frozen=True)
+class RoadParams:
+    """What the road asks of the ego's speed (``sumo_apf/planning/road_speed.py``; the
+    paper's roads have no limits or tight bends, so these are a driver's, not the paper's)."""
+
+    speed_limit_factor: float = 1.0  # [-] the desired speed never exceeds limit x this
+    # [m/s^2] curves are entered at most at sqrt(this / kappa): a comfortable driver's
+    # 2-3 m/s^2 (urban turns are driven at ~2-2.5, motorway ramps ~3)
+    max_lateral_accel: float = 2.5
+    # [m/s^2] the speed is brought down to a curve's or a lower limit's speed at this, from
+    # far enough ahead; below the car-following planner's cf_overspeed_decel (2 m/s^2)
+    anticipation_decel: float = 1.5
+    # [s] a lane change needs about speed x this of road (the paper's changes take 4-6 s):
+    # the end of a lane the route leaves stands this much earlier per further change needed
+    lane_change_time: float = 5.0
+    lane_end_margin: float = 1.0  # [m] the lane-end wall stands this far before the end (Apollo)
+    # [s] within speed x this x the changes needed of its end, the ego never changes away
+    # from the lanes the route needs (SUMO's LC2013 urgency scale)
+    urgency_time: float = 10.0
+
+
+@dataclass(frozen=True)
 class MetricsParams:
     """Surrogate safety measures of ``sumo_apf/metrics.py`` (evaluation only, not the paper's)."""
 
@@ -289,6 +316,7 @@ class SimConfig:
     apf: ApfParams = field(default_factory=ApfParams)
     speed: SpeedPlanParams = field(default_factory=SpeedPlanParams)
     strategy: StrategyParams = field(default_factory=StrategyParams)
+    road: RoadParams = field(default_factory=RoadParams)
     metrics: MetricsParams = field(default_factory=MetricsParams)
     outcome: OutcomeParams = field(default_factory=OutcomeParams)
     baseline: BaselineParams = field(default_factory=BaselineParams)
@@ -354,11 +382,13 @@ def _validate(cfg: SimConfig) -> None:
             "max_drive_force",
             "max_brake_force",
         ),
-        "mpc": ("horizon", "control_horizon", "min_speed"),
+        "mpc": ("horizon", "control_horizon", "min_speed", "approach_lateral_error"),
         "longitudinal": ("min_preview_distance", "max_accel", "max_decel"),
         "timing": ("plant_dt", "controller_dt", "planner_dt"),
         "plant": ("kinematic_blend_low",),
         "ego": ("perception_range", "lane_keep_preview"),
+        "road": ("speed_limit_factor", "max_lateral_accel", "anticipation_decel",
+                 "lane_change_time"),
         "outcome": ("off_road_lane_share", "side_slip_limit", "speed_floor"),
     }
     for section, names in positive.items():

@@ -9,6 +9,7 @@ Frenet, collisions are checked, and the recorder appends the tick.
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.metadata
 import math
 import time
@@ -22,15 +23,16 @@ import pandas as pd
 from sumo_apf import __version__, metrics
 from sumo_apf.config import SimConfig, default_config, periods_in_plant_steps
 from sumo_apf.control.longitudinal import PreviewPi
-from sumo_apf.drivers import PlannedEgo, SumoEgo
+from sumo_apf.drivers import FrenetTrack, PlannedEgo, SumoEgo
 from sumo_apf.errors import InputError, SimulationError
 from sumo_apf.geometry.footprint import corners, overlaps
+from sumo_apf.outcome import FAILURE_ENDINGS, OutcomeMonitor
 from sumo_apf.planning.baseline import StandardPlanner
 from sumo_apf.planning.lane_keep import LaneKeepPlanner
 from sumo_apf.planning.strategy import ApfPlanner
 from sumo_apf.recorder import ColumnLog, write_json, write_parquet
 from sumo_apf.scenario import ObstacleSpec, SpeedScripts
-from sumo_apf.sumo.bridge import SumoBridge
+from sumo_apf.sumo.bridge import SumoBridge, sized_like
 from sumo_apf.sumo.network import check_speed, read_net, route_geometry
 from sumo_apf.sumo.session import SumoSession, read_sumocfg, sumo_version
 from sumo_apf.sumo.ssm import SSM_FILE, read_ssm, ssm_options
@@ -67,6 +69,7 @@ _DEPART_TIMEOUT = 3600.0  # [s] simulated time to wait for the ego when no end i
 # a handful of ticks (and a route under ~11 m cannot even be fitted with a spline).
 _MIN_ROUTE_AHEAD = 20.0
 _COMPLETE_ENDINGS = ("route completed", "end time reached")
+_FIRST_EDGE_MARGIN = 30.0  # [m] the ego's first projection searches its first edge and this
 
 
 @dataclass(frozen=True)
@@ -149,32 +152,41 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 )
             scripts.apply(api, api.simulation.getTime() + sumo_cfg.step_length)
             api.simulationStep()
+        vtype = bridge.ego_vtype()
+        cfg = dataclasses.replace(cfg, vehicle=sized_like(cfg.vehicle, vtype, request.ego_id))
+        bridge.vehicle = cfg.vehicle
         _check_route_ahead(request, cfg, bridge)
-        route = route_geometry(net, list(api.vehicle.getRoute(request.ego_id)))
+        route = route_geometry(net, list(api.vehicle.getRoute(request.ego_id)), vtype.vclass)
         if request.planner != "sumo":  # SUMO's own ego keeps its own speed limits
             check_speed(f"{request.sumocfg}: ego.desired_speed", cfg.ego.desired_speed,
                         route.speed_limit, cfg.ego.speed_limit_margin)  # fmt: skip
-        line, layout = route.line, route.layout
+        line, layout, corridor = route.line, route.layout, route.corridor
         bridge.subscribe()
         pose = bridge.ego_pose()
         t0 = api.simulation.getTime()
+        frenet = FrenetTrack(line, net.getEdge(route.edge_ids[0]).getLength() + _FIRST_EDGE_MARGIN)
         if request.planner == "sumo":
-            ego = SumoEgo(cfg, line, layout, pose, t0, trajectory, bridge)
+            ego = SumoEgo(cfg, line, layout, pose, t0, trajectory, bridge, frenet)
         else:
             bridge.take_control()
             planner = PLANNERS[request.planner](cfg, line, layout)
-            ego = PlannedEgo(cfg, planner, line, layout, pose, periods, t0, trajectory)
-        info = {"depart_time_s": t0, "route_edges": list(route.edge_ids),
-                "route_length_m": line.length}  # fmt: skip
+            ego = PlannedEgo(cfg, planner, line, layout, pose, periods, t0, trajectory, frenet)
+        info = {
+            "depart_time_s": t0,
+            "route_edges": list(route.edge_ids),
+            "route_length_m": line.length,
+            "ego_vehicle": vtype.summary(cfg.vehicle),
+        }
+        outcome = OutcomeMonitor(cfg.outcome, cfg.vehicle, check_control=request.planner != "sumo")
         clock = time.perf_counter
         stage = dict.fromkeys(_LOOP_STAGES, 0.0)  # [s] wall-clock sums of the loop's stages
         ticks = 0
-        traffic = bridge.neighbours(line, layout)
+        traffic = bridge.neighbours(line, layout, corridor, frenet(pose.x, pose.y)[0])
         _log_traffic(traffic_log, t0, traffic)  # what the first ticks see, for the metrics
         try:
             while True:
                 c0 = clock()
-                ego.advance(traffic)
+                ego.advance(traffic.on_corridor())
                 c1 = clock()
                 ego.write_back(bridge)
                 scripts.apply(api, api.simulation.getTime() + sumo_cfg.step_length)
@@ -196,11 +208,11 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 pose = ego.pose
                 c4 = clock()
                 perceived = traffic.ids
-                traffic = bridge.neighbours(line, layout)
+                s_now, d_now = frenet(pose.x, pose.y)
+                traffic = bridge.neighbours(line, layout, corridor, s_now)
                 c5 = clock()
                 _log_traffic(traffic_log, t, traffic)
                 c6 = clock()
-                s_now, d_now = line.frenet_point(pose.x, pose.y)
                 _check_contacts(t, pose, s_now, d_now, ego.mode, traffic, cfg, ego_collisions)
                 sumo_collisions.update(
                     t, {_other(c, request.ego_id): {"type": c["type"]} for c in bridge.collisions()}
@@ -215,6 +227,12 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 stage["perceived"] += len(traffic)
                 if progress is not None:
                     progress(t, s_now, line.length)
+                failed = outcome.update(
+                    t, pose.x, pose.y, s_now, *_road_state(ego, layout, s_now, d_now)
+                )
+                if failed is not None:
+                    ended_by = failed
+                    break
                 if s_now + cfg.vehicle.cg_to_front >= line.length - _ROUTE_END_MARGIN:
                     ended_by = "route completed"
                     break
@@ -222,7 +240,10 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                     ended_by = "end time reached"
                     break
             # The ego taken out of the simulation mid-route: outputs complete, run not.
-            status = "complete" if ended_by in _COMPLETE_ENDINGS else "aborted"
+            status = (
+                "complete" if ended_by in _COMPLETE_ENDINGS
+                else "failed" if ended_by in FAILURE_ENDINGS else "aborted"
+            )  # fmt: skip
         except KeyboardInterrupt:
             ended_by = "interrupted"
             raise
@@ -233,11 +254,26 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 time.perf_counter() - wall_start, ego.lane_changes,
             )  # fmt: skip
             summary["timing"] = _timing(stage, ego.timing, ticks, trajectory)
+            if outcome.event is not None:
+                summary["failure"] = outcome.figures()
             _write_outputs(request.out_dir, trajectory, traffic_log, summary, cfg)
     if request.ssm:  # SUMO writes its SSM file when the simulation closes
         summary.update(read_ssm(request.out_dir / SSM_FILE))
         write_json(request.out_dir / "summary.json", metrics.json_safe(summary))
     return summary
+
+
+def _road_state(ego, layout, s: float, d: float) -> tuple[float, ...]:
+    """(off-road distance [m], half lane width [m], yaw rate, side slip, speed) of the ego
+    for the outcome monitor; SUMO's own ego has no plant, so no control figures."""
+    lane = layout.nearest_lane_at(s, d)
+    half_lane = 0.5 * float(layout.width(s, lane))
+    off_road = float(layout.off_road(s, d))
+    plant = getattr(ego, "plant", None)
+    if plant is None:
+        return off_road, half_lane, 0.0, 0.0, ego.pose.speed
+    st = plant.state
+    return off_road, half_lane, st.yaw_rate, st.slip_angle, st.speed
 
 
 def _check_route_ahead(request: RunRequest, cfg: SimConfig, bridge: SumoBridge) -> None:

@@ -20,9 +20,40 @@ from sumo_apf.control.tracker import Tracker
 from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import EgoObservation, Neighbours
+from sumo_apf.planning.road_hazards import lane_end_walls
 from sumo_apf.recorder import ColumnLog
 from sumo_apf.sumo.bridge import EgoPose, SumoBridge
 from sumo_apf.vehicle import EgoPlant
+
+
+class FrenetTrack:
+    """The ego's (s, d), each projection searched near the last one (warm start).
+
+    The window covers what the ego can drive between two calls, so a route that passes
+    near itself (a loop, a second lap on the same edges, a hairpin) keeps s continuous.
+    """
+
+    BEHIND = 10.0  # [m] the window starts this far behind the last s
+    AHEAD = 20.0  # [m] and ends this far ahead (> 40 m/s x 0.05 s, with room for error)
+
+    def __init__(self, line: ReferenceLine, s_start_max: float) -> None:
+        self.line = line
+        self._s: float | None = None
+        self._first_window = (0.0, s_start_max)  # [m] the first route edge's stretch
+        self._memo: tuple[float, float, float, float] | None = None
+
+    def __call__(self, x: float, y: float) -> tuple[float, float]:
+        memo = self._memo
+        if memo is not None and memo[0] == x and memo[1] == y:
+            return memo[2], memo[3]
+        if self._s is None:
+            lo, hi = self._first_window
+        else:
+            lo, hi = self._s - self.BEHIND, self._s + self.AHEAD
+        s, d = self.line.frenet_near(x, y, lo, hi)
+        self._s = s
+        self._memo = (x, y, s, d)
+        return s, d
 
 
 class PlannedEgo:
@@ -36,11 +67,13 @@ class PlannedEgo:
         periods: dict[str, int],
         t0: float,
         log: ColumnLog,
+        frenet: FrenetTrack | None = None,
     ) -> None:
         self.cfg = cfg
         self.planner = planner
         self.line = line
         self.layout = layout
+        self.frenet = frenet or FrenetTrack(line, line.length)
         self.periods = periods
         self.t0 = t0
         self.log = log
@@ -79,15 +112,20 @@ class PlannedEgo:
         return getattr(self.planner, "lane_changes", None)
 
     def advance(self, traffic: Neighbours) -> None:
-        """One SUMO step of plant steps; plan and track at their periods."""
+        """One SUMO step of plant steps; plan and track at their periods.
+
+        ``traffic``: the vehicles on the ego's corridor as SUMO's last step left them;
+        with SUMO steps longer than the planner's period each plan sees them moved on at
+        constant speed to its own time.
+        """
         p, dt = self.periods, self.cfg.timing.plant_dt
         clock = time.perf_counter
         plant_time = 0.0
-        for _ in range(p["sumo"]):
+        for k in range(p["sumo"]):
             # The two periods need not divide each other (50 and 20 ms): each runs on its
             # own ticks; the controller uses the newest plan.
             if self.tick % p["planner"] == 0:
-                self._plan(traffic)
+                self._plan(traffic.extrapolated(k * dt))
             if self.tick % p["controller"] == 0:
                 self._control()
             t0 = clock()
@@ -100,10 +138,12 @@ class PlannedEgo:
         st = self.plant.state
         t = self.t0 + self.tick * self.cfg.timing.plant_dt
         t_frenet = time.perf_counter()
-        s, d = self.line.frenet_point(st.x, st.y)
+        s, d = self.frenet(st.x, st.y)
         lane = self.layout.nearest_lane_at(s, d)
         self.timing["ego_frenet"] += time.perf_counter() - t_frenet
         obs = EgoObservation(t, st.x, st.y, st.yaw, st.speed, st.ax, s, d, lane, st.yaw_rate)
+        traffic = lane_end_walls(self.line, self.layout, s, st.speed, traffic, self.cfg.road,
+                                 self.cfg.ego.perception_range)  # fmt: skip
         t_plan = time.perf_counter()
         self.ref = self.planner.plan(obs, traffic)
         self._unlogged_plan_time = time.perf_counter() - t_plan
@@ -113,7 +153,7 @@ class PlannedEgo:
         st = self.plant.state
         t = self.t0 + self.tick * self.cfg.timing.plant_dt
         t_frenet = time.perf_counter()
-        s, d = self.line.frenet_point(st.x, st.y)
+        s, d = self.frenet(st.x, st.y)
         lane = self.layout.nearest_lane_at(s, d)
         timing = self.timing
         timing["ego_frenet"] += time.perf_counter() - t_frenet
@@ -175,10 +215,12 @@ class SumoEgo:
         t0: float,
         log: ColumnLog,
         bridge: SumoBridge,
+        frenet: FrenetTrack | None = None,
     ) -> None:
         self.cfg = cfg
         self.line = line
         self.layout = layout
+        self.frenet = frenet or FrenetTrack(line, line.length)
         self.log = log
         self.pose = pose
         self._previous: tuple[float, float, float] | None = None  # t, yaw, lane
@@ -195,7 +237,7 @@ class SumoEgo:
 
     def observe(self, bridge: SumoBridge, t: float) -> None:
         self.pose = pose = bridge.ego_pose()
-        s, d = self.line.frenet_point(pose.x, pose.y)
+        s, d = self.frenet(pose.x, pose.y)
         lane = self.layout.nearest_lane_at(s, d)
         yaw_rate = 0.0
         if self._previous is not None:

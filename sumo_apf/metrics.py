@@ -358,7 +358,8 @@ def _ids_or_none(ids: np.ndarray, vid: np.ndarray, pair: np.ndarray) -> np.ndarr
 def _leader(nb: NeighbourTicks, lane_of_tick: np.ndarray, centre_s: np.ndarray, n: int):
     """Pair index of the leader in lane ``lane_of_tick`` at each tick, -1 if none."""
     rear = nb.s - 0.5 * nb.length
-    mask = (nb.lane == lane_of_tick[nb.tick]) & (nb.s > centre_s[nb.tick])
+    # lane -1: a vehicle on another road (off the ego's corridor) is nobody's leader
+    mask = (nb.lane == lane_of_tick[nb.tick]) & (nb.lane >= 0) & (nb.s > centre_s[nb.tick])
     return nearest_per_tick(nb.tick, mask, rear, n), rear
 
 

@@ -56,8 +56,7 @@ def hazard_map(run_dir: Path, cfg: SimConfig, out: Path, ahead: float = 150.0) -
         Obstacle(s=r.s, d=r.d, length=r.length, width=r.width, speed=r.speed)
         for r in now.itertuples()
     )
-    lanes = geo.layout.lane_count(ego["s"])
-    target = int(min(ego["lane"] + 1, lanes - 1))
+    target = int(geo.layout.clamp_lane(ego["s"], int(ego["lane"]) + 1))
     field = HazardField(cfg.apf, geo.layout, float(ego["speed"]), target, obstacles)
 
     s = np.linspace(max(s_lo, 0.0), min(s_hi, geo.line.length), 400)
@@ -276,9 +275,9 @@ def _road(ax, geo: RouteGeometry, s_lo: float, s_hi: float, frenet: bool) -> Non
     """Road edges (solid) and lane lines (dashed) between s_lo and s_hi."""
     s = np.linspace(s_lo, s_hi, int(min(max(s_hi - s_lo, 2.0), 4000)))
     lines = geo.layout.lane_lines(s)
-    count = geo.layout.lane_count(s)
+    lo, hi = geo.layout.lowest_lane(s), geo.layout.highest_lane(s) + 1
     for j in range(lines.shape[1]):
-        edge, inner = (j == 0) | (j == count), (j > 0) & (j < count)
+        edge, inner = (j == lo) | (j == hi), (j > lo) & (j < hi)
         for mask, ls, lw in ((edge, "-", 1.2), (inner, "--", 0.8)):
             d = np.where(mask, lines[:, j], np.nan)
             if np.all(np.isnan(d)):

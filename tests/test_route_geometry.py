@@ -7,6 +7,7 @@ import pytest
 import sumolib
 
 from sumo_apf.errors import GeometryError
+from sumo_apf.geometry.smoothing import resample
 from sumo_apf.sumo.network import route_geometry
 
 
@@ -49,45 +50,51 @@ def net(tmp_path_factory):
     return sumolib.net.readNet(str(out), withInternal=True)
 
 
-def test_reference_follows_rightmost_lanes_and_internal_lanes(net):
+def _lane_centre_error(geo, net, lane_id: str) -> np.ndarray:
+    """[m] distance from each 1 m sample of a SUMO lane shape to the layout's centre of
+    the lane it was mapped to, placed on the reference line."""
+    (st,) = geo.corridor.stretches(lane_id)
+    lane = net.getLane(lane_id)
+    pts, arc = resample(np.asarray(lane.getShape()), 1.0)
+    s = np.interp(arc * lane.getLength() / arc[-1], st.pos, st.s)
+    x, y = geo.line.to_cartesian(s, geo.layout.centres(s)[:, st.lane])
+    return np.hypot(x - pts[:, 0], y - pts[:, 1])
+
+
+def test_lane_centres_follow_sumo_shapes_through_every_junction(net):
     geo = route_geometry(net, ["e1", "e2", "e3"])
-    line = geo.line
     for eid in ("e1", "e2", "e3"):
-        shape = np.array(net.getEdge(eid).getLanes()[0].getShape())
-        _, d = line.to_frenet(shape[:, 0], shape[:, 1])
-        np.testing.assert_allclose(d, 0.0, atol=0.02)
-    # the junction-internal lanes between the edges are part of the line
-    (conn,) = [
-        c for c in net.getEdge("e1").getLanes()[0].getOutgoing() if c.getToLane().getIndex() == 0
-    ]
-    shape = np.array(net.getLane(conn.getViaLaneID()).getShape())
-    _, d = line.to_frenet(shape[:, 0], shape[:, 1])
-    np.testing.assert_allclose(d, 0.0, atol=0.05)
+        for lane in net.getEdge(eid).getLanes():
+            # the layout is sectioned per metre: the last metre holds the junction's taper
+            err = _lane_centre_error(geo, net, lane.getID())[:-1]
+            assert np.max(err) < 0.05, lane.getID()
+    line = geo.line
     s = np.linspace(0, line.length, 2000)
     heading = np.unwrap(line.heading(s))
     assert np.max(np.abs(np.diff(heading))) < 0.05  # smooth through every junction
     assert heading[-1] - heading[0] == pytest.approx(-np.pi / 2 + 2 * np.pi, abs=0.05)
-    # SUMO rounds coordinates to 1 cm; the smoothing fit still gives the loop's curvature
-    loop = np.linspace(330.0, 304.0 + 1.5 * np.pi * 105.25 - 30.0, 300)
-    np.testing.assert_allclose(line.curvature(loop), 1 / (95.875 + 9.375), rtol=0.02)
+    # the smoothing keeps a circular road's curvature (lane 0 of the loop, r = 95.875 + 1.875)
+    (st,) = geo.corridor.stretches("e2_0")
+    loop = np.linspace(st.s[0] + 40.0, st.s[-1] - 40.0, 300)
+    np.testing.assert_allclose(line.curvature(loop), 1 / (95.875 + 9.375), rtol=0.035)
 
 
 def test_lane_layout_follows_edges(net):
     geo = route_geometry(net, ["e1", "e2", "e3"])
     assert geo.edge_ids == ("e1", "e2", "e3")
     line, layout = geo.line, geo.layout
-    pts = {eid: np.array(net.getEdge(eid).getLanes()[0].getShape()) for eid in geo.edge_ids}
-    s_mid = {eid: float(line.to_frenet(*p[len(p) // 2])[0]) for eid, p in pts.items()}
+    s_mid = {eid: float(np.mean(geo.corridor.stretches(f"{eid}_0")[0].s)) for eid in geo.edge_ids}
     assert layout.lane_count(s_mid["e1"]) == 2
     assert layout.lane_count(s_mid["e2"]) == 3
     assert layout.lane_count(s_mid["e3"]) == 3
-    np.testing.assert_allclose(layout.centres(s_mid["e2"]), [0.0, 3.75, 7.5])
+    np.testing.assert_allclose(layout.centres(s_mid["e2"]), [0.0, 3.75, 7.5], atol=0.01)
     # lane 2's SUMO shape sits at d = 7.5 along the loop
     lane2 = np.array(net.getEdge("e2").getLanes()[2].getShape())[20:-20]
     s2, d2 = line.to_frenet(lane2[:, 0], lane2[:, 1])
     np.testing.assert_allclose(d2, 7.5, atol=0.05)
     np.testing.assert_array_equal(layout.nearest_lane(s2, d2), 2)
-    assert layout.right_edge(s_mid["e3"]) == pytest.approx(-1.5)
+    assert layout.right_edge(s_mid["e3"]) == pytest.approx(-1.5, abs=0.01)
+    assert layout.speed_limit(s_mid["e2"], 1) == pytest.approx(20.0)
 
 
 def test_unknown_edge_is_named(net):

@@ -1,10 +1,14 @@
-"""Lane layout along the reference line: each lane's centre offset and width at s.
+"""Lane layout along the reference line: each lane's centre offset, width and limit at s.
 
-The road is a sequence of sections (one per route edge). Within a section the lanes
-are parallel to the reference lane, which is lane 0 (the rightmost drivable lane) and
-whose centre is d = 0. Lane i's centre sits at the sum of half-widths to its right.
-Queries are vectorised over s; per-lane arrays are padded with NaN beyond a section's
-lane count.
+The road is a sequence of sections ordered by s. A section holds the lanes present over
+its s interval, rightmost first, as lane *indices* that are stable along the whole
+route: index 0 is the rightmost lane anywhere on the route, a lane keeps its index from
+edge to edge, and a lane added on the right of a through lane takes the index below it
+(so the through lane's index does not change where lanes appear or end). A section's
+lanes are contiguous indices ``first_lane .. first_lane + n - 1``; each has its own
+centre offset d (lanes to the right of the reference line at d < 0), width and speed
+limit. Queries are vectorised over s; per-lane arrays are padded with NaN where a lane
+does not exist.
 """
 
 from __future__ import annotations
@@ -21,12 +25,20 @@ from sumo_apf.errors import GeometryError
 @dataclass(frozen=True)
 class LaneSection:
     s_start: float  # [m] where this section begins on the reference line
-    widths: tuple[float, ...]  # [m] drivable lane widths, rightmost first
+    widths: tuple[float, ...]  # [m] lane widths, rightmost first
     edge_id: str = ""  # SUMO edge the section comes from (for messages and logs)
+    offsets: tuple[float, ...] | None = None  # [m] lane-centre d; None: lane 0 at d = 0, abutting
+    first_lane: int = 0  # [-] index of the section's rightmost lane
+    speed_limits: tuple[float, ...] = ()  # [m/s] per lane; () = no limit known
+    # [m] per lane: the s where the route needs another lane (the lane ends or the route
+    # leaves it); () = every lane can be followed to the route's end
+    route_ends: tuple[float, ...] = ()
 
     @property
     def centres(self) -> np.ndarray:
-        """[m] lane-centre offsets d, rightmost (0) first."""
+        """[m] lane-centre offsets d, rightmost first."""
+        if self.offsets is not None:
+            return np.asarray(self.offsets, dtype=float)
         w = np.asarray(self.widths)
         return np.concatenate([[0.0], np.cumsum(0.5 * (w[:-1] + w[1:]))])
 
@@ -41,19 +53,25 @@ class LaneLayout:
         for sec in sections:
             if not sec.widths or min(sec.widths) <= 0:
                 raise GeometryError(f"edge '{sec.edge_id}' has no drivable lane of positive width")
+            if sec.offsets is not None and len(sec.offsets) != len(sec.widths):
+                raise GeometryError(f"edge '{sec.edge_id}': one offset per lane expected")
         self.sections = tuple(sections)
-        self.max_lanes = max(len(sec.widths) for sec in sections)
+        self.max_lanes = max(sec.first_lane + len(sec.widths) for sec in sections)
         self._starts = starts
         pad = np.full((len(sections), self.max_lanes), np.nan)
-        self._widths = pad.copy()
-        self._centres = pad.copy()
+        self._widths, self._centres, self._limits = pad.copy(), pad.copy(), pad.copy()
+        self._ends = pad.copy()
         for i, sec in enumerate(sections):
-            self._widths[i, : len(sec.widths)] = sec.widths
-            self._centres[i, : len(sec.widths)] = sec.centres
-        self._counts = np.array([len(sec.widths) for sec in sections])
+            sl = slice(sec.first_lane, sec.first_lane + len(sec.widths))
+            self._widths[i, sl] = sec.widths
+            self._centres[i, sl] = sec.centres
+            self._limits[i, sl] = sec.speed_limits or (math.inf,) * len(sec.widths)
+            self._ends[i, sl] = sec.route_ends or (math.inf,) * len(sec.widths)
+        self._lo = np.array([sec.first_lane for sec in sections])
+        self._hi = np.array([sec.first_lane + len(sec.widths) - 1 for sec in sections])
         # Plain-float copies for the scalar fast paths (one s per call, as in a tick).
         self._starts_list = starts.tolist()
-        self._centres_lists = [list(sec.centres.tolist()) for sec in sections]
+        self._centres_lists = [self._centres[i].tolist() for i in range(len(sections))]
 
     def _section_at(self, s: float) -> int:
         return min(max(bisect_right(self._starts_list, s) - 1, 0), len(self.sections) - 1)
@@ -61,14 +79,14 @@ class LaneLayout:
     def centre_at(self, s: float, lane: int) -> float:
         """[m] ``centres(s)[lane]`` of one s as a float (NaN where the lane does not exist)."""
         row = self._centres_lists[self._section_at(s)]
-        return row[lane] if lane < len(row) else math.nan
+        return row[lane] if 0 <= lane < len(row) else math.nan
 
     def nearest_lane_at(self, s: float, d: float) -> int:
         """``nearest_lane(s, d)`` of one point, as an int."""
         row = self._centres_lists[self._section_at(s)]
         best, best_dist = 0, math.inf
         for i, c in enumerate(row):
-            dist = abs(c - d)
+            dist = abs(c - d)  # NaN (no lane) never compares smaller
             if dist < best_dist:
                 best, best_dist = i, dist
         return best
@@ -78,38 +96,116 @@ class LaneLayout:
             np.searchsorted(self._starts, s, side="right") - 1, 0, len(self.sections) - 1
         )
 
+    # ---- which lanes exist
+
+    def lowest_lane(self, s: np.ndarray | float) -> np.ndarray:
+        """[-] index of the rightmost lane present at s."""
+        return self._lo[self.section_index(s)]
+
+    def highest_lane(self, s: np.ndarray | float) -> np.ndarray:
+        """[-] index of the leftmost lane present at s."""
+        return self._hi[self.section_index(s)]
+
+    def has_lane(self, s: np.ndarray | float, lane: int | np.ndarray) -> np.ndarray:
+        i = self.section_index(s)
+        return (self._lo[i] <= lane) & (lane <= self._hi[i])
+
+    def clamp_lane(self, s: np.ndarray | float, lane: int | np.ndarray) -> np.ndarray:
+        """[-] ``lane`` where it exists at s, else the nearest lane that does (a lane that
+        ends merges into its neighbour)."""
+        i = self.section_index(s)
+        return np.clip(lane, self._lo[i], self._hi[i])
+
     def lane_count(self, s: np.ndarray | float) -> np.ndarray:
-        return self._counts[self.section_index(s)]
+        i = self.section_index(s)
+        return self._hi[i] - self._lo[i] + 1
+
+    # ---- lane geometry
 
     def centres(self, s: np.ndarray | float) -> np.ndarray:
         """[m] (…, max_lanes) lane-centre offsets at s, NaN where a lane does not exist."""
         return self._centres[self.section_index(s)]
 
+    def centre(self, s: np.ndarray | float, lane: int | np.ndarray) -> np.ndarray:
+        """[m] centre offset of ``lane`` at s; where it does not exist, the nearest lane's."""
+        i = self.section_index(s)
+        k = np.clip(lane, self._lo[i], self._hi[i])
+        return self._centres[i, k]
+
+    def width(self, s: np.ndarray | float, lane: int | np.ndarray) -> np.ndarray:
+        """[m] width of ``lane`` (clamped like ``centre``) at s."""
+        i = self.section_index(s)
+        return self._widths[i, np.clip(lane, self._lo[i], self._hi[i])]
+
     def widths(self, s: np.ndarray | float) -> np.ndarray:
         """[m] (…, max_lanes) lane widths at s, NaN where a lane does not exist."""
         return self._widths[self.section_index(s)]
 
+    def speed_limit(self, s: np.ndarray | float, lane: int | np.ndarray) -> np.ndarray:
+        """[m/s] the speed limit of ``lane`` (clamped like ``centre``) at s; inf if unknown."""
+        i = self.section_index(s)
+        return self._limits[i, np.clip(lane, self._lo[i], self._hi[i])]
+
+    def route_end(self, s: np.ndarray | float, lane: int | np.ndarray) -> np.ndarray:
+        """[m] the s where the route needs another lane than ``lane`` (it ends or the
+        route leaves it); inf when it can be followed to the route's end; s itself where
+        the lane is not present."""
+        i = self.section_index(s)
+        present = (self._lo[i] <= lane) & (lane <= self._hi[i])
+        end = self._ends[i, np.clip(lane, 0, self.max_lanes - 1)]
+        return np.where(present, end, np.asarray(s, float))
+
+    def changes_needed(self, s: np.ndarray | float, lane: int) -> int:
+        """[-] signed lane changes from ``lane`` at one s to the nearest lane that can be
+        followed furthest along the route (+ to the left); SUMO's bestLaneOffset."""
+        i = int(self.section_index(s))
+        lanes = np.arange(self._lo[i], self._hi[i] + 1)
+        ends = self._ends[i, lanes]
+        best = lanes[ends >= np.max(ends) - 1.0]
+        return int(best[np.argmin(np.abs(best - lane))] - lane)
+
     def right_edge(self, s: np.ndarray | float) -> np.ndarray:
         """[m] d of the road's right edge."""
-        return -0.5 * self._widths[self.section_index(s), 0]
+        i = self.section_index(s)
+        lo = self._lo[i]
+        return self._centres[i, lo] - 0.5 * self._widths[i, lo]
 
     def left_edge(self, s: np.ndarray | float) -> np.ndarray:
         """[m] d of the road's left edge."""
         i = self.section_index(s)
-        last = self._counts[i] - 1
-        return self._centres[i, last] + 0.5 * self._widths[i, last]
+        hi = self._hi[i]
+        return self._centres[i, hi] + 0.5 * self._widths[i, hi]
 
     def lane_lines(self, s: np.ndarray | float) -> np.ndarray:
-        """[m] (…, max_lanes + 1) boundary offsets right edge first, NaN-padded."""
+        """[m] (…, max_lanes + 1) boundary offsets: entry k is the right boundary of lane k
+        (the last, the left boundary of the last lane); NaN where no lane borders it."""
         i = self.section_index(s)
-        right = -0.5 * self._widths[i, :1]
-        return np.concatenate([right, self._centres[i] + 0.5 * self._widths[i]], axis=-1)
+        c, w = self._centres[i], self._widths[i]
+        right = c - 0.5 * w
+        left = c + 0.5 * w
+        # boundary k: lane k's right side, or lane k-1's left side where lane k is absent
+        last_left = left[..., -1:]
+        prev_left = np.concatenate([np.full_like(last_left, np.nan), left[..., :-1]], axis=-1)
+        lines = np.where(np.isnan(right), prev_left, right)
+        return np.concatenate([lines, last_left], axis=-1)
+
+    def lane_of(self, s: np.ndarray | float, d: np.ndarray | float) -> np.ndarray:
+        """[-] index of the lane whose boundaries hold d (clamped to the lanes present)."""
+        lines = self.lane_lines(s)
+        with np.errstate(invalid="ignore"):
+            above = np.sum(np.asarray(d)[..., None] >= lines, axis=-1)
+        return self.clamp_lane(s, self.lowest_lane(s) + above - 1)
 
     def nearest_lane(self, s: np.ndarray | float, d: np.ndarray | float) -> np.ndarray:
-        """Index of the lane whose centre is closest to d (0 = rightmost)."""
+        """Index of the lane whose centre is closest to d."""
         centres = self.centres(s)
         dist = np.abs(centres - np.asarray(d)[..., None])
         return np.argmin(np.where(np.isnan(dist), np.inf, dist), axis=-1)
+
+    def off_road(self, s: np.ndarray | float, d: np.ndarray | float) -> np.ndarray:
+        """[m] how far d lies outside the road's edges at s (0 on the road)."""
+        d = np.asarray(d, float)
+        return np.maximum(np.maximum(self.right_edge(s) - d, d - self.left_edge(s)), 0.0)
 
     def on_road(self, s: np.ndarray | float, d: np.ndarray | float) -> np.ndarray:
         return (np.asarray(d) >= self.right_edge(s)) & (np.asarray(d) <= self.left_edge(s))

@@ -157,7 +157,8 @@ class ReferenceLine:
         self.length = float(s[-1])
         n_table = max(int(np.ceil(self.length / _TABLE_SPACING)) + 1, 2)
         self._s_table = np.linspace(0.0, self.length, n_table)
-        self._tree = cKDTree(self._spline(self._s_table))
+        self._table_xy = self._spline(self._s_table)
+        self._tree = cKDTree(self._table_xy)
         self._s_table_list = self._s_table.tolist()
         self._last_point: tuple[float, float, float, float] | None = None  # x, y, s, d
 
@@ -184,21 +185,68 @@ class ReferenceLine:
         if last is not None and last[0] == x and last[1] == y:
             return last[2], last[3]
         _, idx = self._tree.query((x, y))
-        s = self._s_table_list[int(idx)]
-        all_scalar, length = self._curve.all_scalar, self.length
+        s, d = self._newton_point(x, y, self._s_table_list[int(idx)], 0.0, self.length)
+        self._last_point = (x, y, s, d)
+        return s, d
+
+    def frenet_near(self, x: float, y: float, s_lo: float, s_hi: float) -> tuple[float, float]:
+        """[m] Frenet (s, d) of one world point, s searched only within [s_lo, s_hi].
+
+        The warm-started projection: a caller that knows roughly where the point is (the
+        last s plus the distance driven) gets the right branch where the line passes near
+        itself (loops, a route that revisits its edges, tight hairpins).
+        """
+        i0 = max(int(math.floor(s_lo / _TABLE_SPACING)), 0)
+        i1 = min(int(math.ceil(s_hi / _TABLE_SPACING)), len(self._s_table_list) - 1)
+        if i1 < i0:
+            i0 = i1 = min(max(i0, 0), len(self._s_table_list) - 1)
+        window = self._table_xy[i0 : i1 + 1]
+        k = int(np.argmin((window[:, 0] - x) ** 2 + (window[:, 1] - y) ** 2))
+        lo, hi = max(s_lo, 0.0), min(s_hi, self.length)
+        return self._newton_point(float(x), float(y), self._s_table_list[i0 + k], lo, hi)
+
+    def to_frenet_window(self, x, y, s_lo, s_hi) -> tuple[np.ndarray, np.ndarray]:
+        """[m] ``to_frenet`` with each point's s searched only within its [s_lo, s_hi]."""
+        px, py, lo, hi = np.broadcast_arrays(*(np.asarray(a, float) for a in (x, y, s_lo, s_hi)))
+        lo, hi = np.clip(lo, 0.0, self.length), np.clip(hi, 0.0, self.length)
+        i0 = np.floor(lo / _TABLE_SPACING).astype(int)
+        i1 = np.maximum(np.ceil(hi / _TABLE_SPACING).astype(int), i0)
+        width = int(np.max(i1 - i0, initial=0)) + 1
+        idx = np.minimum(i0[..., None] + np.arange(width), i1[..., None])
+        idx = np.minimum(idx, len(self._s_table) - 1)
+        cand = self._table_xy[idx]
+        dist = (cand[..., 0] - px[..., None]) ** 2 + (cand[..., 1] - py[..., None]) ** 2
+        s = self._s_table[np.take_along_axis(idx, np.argmin(dist, -1)[..., None], -1)[..., 0]]
+        return self._newton(np.stack([px, py], axis=-1), s, lo, hi)
+
+    def _newton_point(self, x: float, y: float, s: float, lo: float, hi: float):
+        all_scalar = self._curve.all_scalar
         for _ in range(_NEWTON_ITERATIONS):
             cx, cy, d1x, d1y, d2x, d2y = all_scalar(s)
             ex, ey = cx - x, cy - y
             g = ex * d1x + ey * d1y
             dg = (d1x * d1x + d1y * d1y) + (ex * d2x + ey * d2y)
             step = g / dg if dg > 1e-9 else 0.0
-            s = min(max(s - min(max(step, -_TABLE_SPACING), _TABLE_SPACING), 0.0), length)
+            s = min(max(s - min(max(step, -_TABLE_SPACING), _TABLE_SPACING), lo), hi)
             if abs(step) < _NEWTON_TOLERANCE:
                 break
         cx, cy, tx, ty, _, _ = all_scalar(s)
         ex, ey = x - cx, y - cy
-        d = (tx * ey - ty * ex) / math.hypot(tx, ty)
-        self._last_point = (x, y, s, d)
+        return s, (tx * ey - ty * ex) / math.hypot(tx, ty)
+
+    def _newton(self, p: np.ndarray, s: np.ndarray, lo, hi) -> tuple[np.ndarray, np.ndarray]:
+        for _ in range(_NEWTON_ITERATIONS):
+            c, d1, d2 = self._curve.all(s)
+            diff = c - p
+            g = np.sum(diff * d1, axis=-1)
+            dg = np.sum(d1 * d1, axis=-1) + np.sum(diff * d2, axis=-1)
+            step = np.where(dg > 1e-9, g / np.where(dg > 1e-9, dg, 1.0), 0.0)
+            s = np.clip(s - np.clip(step, -_TABLE_SPACING, _TABLE_SPACING), lo, hi)
+            if np.all(np.abs(step) < _NEWTON_TOLERANCE):
+                break
+        diff = p - self._spline(s)
+        t = self._d1(s)
+        d = (t[..., 0] * diff[..., 1] - t[..., 1] * diff[..., 0]) / np.hypot(t[..., 0], t[..., 1])
         return s, d
 
     def position(self, s: np.ndarray | float) -> np.ndarray:
@@ -240,17 +288,4 @@ class ReferenceLine:
         px, py = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
         p = np.stack([px, py], axis=-1)
         _, idx = self._tree.query(p)
-        s = self._s_table[idx]
-        for _ in range(_NEWTON_ITERATIONS):
-            c, d1, d2 = self._curve.all(s)
-            diff = c - p
-            g = np.sum(diff * d1, axis=-1)
-            dg = np.sum(d1 * d1, axis=-1) + np.sum(diff * d2, axis=-1)
-            step = np.where(dg > 1e-9, g / np.where(dg > 1e-9, dg, 1.0), 0.0)
-            s = np.clip(s - np.clip(step, -_TABLE_SPACING, _TABLE_SPACING), 0.0, self.length)
-            if np.all(np.abs(step) < _NEWTON_TOLERANCE):
-                break
-        diff = p - self._spline(s)
-        t = self._d1(s)
-        d = (t[..., 0] * diff[..., 1] - t[..., 1] * diff[..., 0]) / np.hypot(t[..., 0], t[..., 1])
-        return s, d
+        return self._newton(p, self._s_table[idx], 0.0, self.length)

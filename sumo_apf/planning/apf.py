@@ -80,6 +80,7 @@ class _Section:
     lines: tuple[float, ...]  # [m] lane lines, right edge first
     centres: tuple[float, ...]  # [m]
     widths: tuple[float, ...]  # [m]
+    first_lane: int  # [-] lane index of centres[0]
 
 
 @dataclass(frozen=True)
@@ -127,26 +128,20 @@ class HazardField:
 
     def target_centre(self, s: ArrayLike) -> np.ndarray:
         """[m] D_target(s): centre of the target lane (or of the leftmost lane, if fewer)."""
-        s = np.asarray(s, float)
-        lane = np.minimum(self.target_lane, self.layout.lane_count(s) - 1)
-        return np.take_along_axis(self.layout.centres(s), lane[..., None], axis=-1)[..., 0]
+        return self.layout.centre(np.asarray(s, float), self.target_lane)
 
     # ------------------------------------------------------------------ components
     def lane_profile(self, s: ArrayLike, d: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """A(d) of eq 7 (N lanes, clamped beyond the edges) and dA/dd."""
         s, d = np.broadcast_arrays(np.asarray(s, float), np.asarray(d, float))
-        lines = self.layout.lane_lines(s)
-        n = self.layout.lane_count(s)
-        right = lines[..., 0]
-        left = np.take_along_axis(lines, n[..., None], axis=-1)[..., 0]
+        layout = self.layout
+        right, left = layout.right_edge(s), layout.left_edge(s)
+        lo, hi = layout.lowest_lane(s), layout.highest_lane(s)
         dc = np.clip(d, right, left)
-        with np.errstate(invalid="ignore"):
-            i = np.sum(dc[..., None] >= lines, axis=-1) - 1
-        i = np.clip(i, 0, n - 1)
-        c = np.take_along_axis(self.layout.centres(s), i[..., None], axis=-1)[..., 0]
-        w = np.take_along_axis(self.layout.widths(s), i[..., None], axis=-1)[..., 0]
+        i = layout.lane_of(s, dc)
+        c, w = layout.centre(s, i), layout.width(s, i)
         pm = self.params.lane_line_height
-        h = np.where(dc >= c, np.where(i + 1 < n, pm, 1.0), np.where(i == 0, 1.0, pm))
+        h = np.where(dc >= c, np.where(i < hi, pm, 1.0), np.where(i == lo, 1.0, pm))
         phase = 2.0 * np.pi * (dc - c) / w
         value = 0.5 * h * (1.0 - np.cos(phase))
         slope = np.where((d > right) & (d < left), h * np.pi / w * np.sin(phase), 0.0)
@@ -233,7 +228,7 @@ class HazardField:
             w = tuple(float(x) for x in sec.widths)
             c = tuple(float(x) for x in sec.centres)
             lines = (c[0] - 0.5 * w[0], *(ci + 0.5 * wi for ci, wi in zip(c, w, strict=True)))
-            secs.append(_Section(lines, c, w))
+            secs.append(_Section(lines, c, w, sec.first_lane))
         return starts, tuple(secs)
 
     @cached_property
@@ -287,7 +282,7 @@ class HazardField:
                 a_s, da_s = (dist - sd) / (st - sd), math.copysign(1.0, rel) / (st - sd)
         # P_A
         scale = p.attraction_scale
-        lat = d - sec.centres[min(self.target_lane, n - 1)]
+        lat = d - sec.centres[min(max(self.target_lane - sec.first_lane, 0), n - 1)]
         ga_d = (lat > 0) - (lat < 0)
         ga_s = 0.0
         if self.obstacles:

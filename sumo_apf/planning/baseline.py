@@ -74,6 +74,7 @@ from sumo_apf.perception import EgoObservation, Neighbours
 from sumo_apf.planning.apf import HazardField, Obstacle
 from sumo_apf.planning.gdm import Descent, GdmPath, keep_clear
 from sumo_apf.planning.lane_keep import anti_slip_speed
+from sumo_apf.planning.road_speed import RoadSpeed
 from sumo_apf.planning.speed import SpeedPlan, solver_settings, speed_along
 from sumo_apf.qp import PersistentQp
 from sumo_apf.reference import PlanInfo, ReferenceTrajectory
@@ -363,6 +364,7 @@ class StandardPlanner:
         self.cfg = cfg
         self.line = line
         self.layout = layout
+        self.road = RoadSpeed(line, layout, cfg.road)
         self.params: BaselineParams = cfg.baseline
         self.speed_planner = OptimalVelocityPlanner(self.params)
         self.smoother = ReplannedSmoother(cfg.apf, self.params.path_length + cfg.apf.settle_length)
@@ -388,14 +390,11 @@ class StandardPlanner:
         if lane < 0:
             return False
         s = np.linspace(s0, min(s1, self.line.length), 20)
-        return bool(np.all(self.layout.lane_count(s) > lane))
+        return bool(np.all(self.layout.has_lane(s, lane)))
 
     def lane_of(self, s: np.ndarray, d: np.ndarray) -> np.ndarray:
         """[-] index of the lane holding each (s, d) (clamped to the road's lanes)."""
-        lines = self.layout.lane_lines(s)
-        with np.errstate(invalid="ignore"):
-            i = np.sum(np.asarray(d)[..., None] >= lines, axis=-1) - 1
-        return np.clip(i, 0, self.layout.lane_count(s) - 1)
+        return self.layout.lane_of(s, d)
 
     def free_length(self, s0: float, lane: int, obstacles: tuple[Obstacle, ...]) -> float:
         """[m] how far ahead of s0 the centre of ``lane`` stays at the field's floor P_s,
@@ -404,7 +403,7 @@ class StandardPlanner:
         reach = math.log(1.0 / (2.0 * p.repulsion_threshold))  # c1 ds^2 + c2 dd^2 on G = 2 P_t
         free = self.params.path_length
         for o in obstacles:
-            c = float(self.layout.centres(o.s)[min(lane, int(self.layout.lane_count(o.s)) - 1)])
+            c = float(self.layout.centre(o.s, lane))
             rest = reach - p.repulsion_d * (c - o.d) ** 2
             if rest <= 0.0:
                 continue
@@ -453,7 +452,7 @@ class StandardPlanner:
         path_time = time.perf_counter() - t0
 
         t0 = time.perf_counter()
-        v_max = min(cfg.ego.desired_speed, cfg.speed.max_speed)
+        v_max = min(self.road.desired(ego.s, ego.lane, cfg.ego.desired_speed), cfg.speed.max_speed)
         speed = self.speed_planner.plan(ego.speed, path_end, v_max)
         speed_time = time.perf_counter() - t0
 
@@ -504,5 +503,8 @@ class StandardPlanner:
     ) -> ReferenceTrajectory:
         v = speed_along(s, ego.s, ego.speed, speed, self.cfg.fallback.brake_decel)
         ref = ReferenceTrajectory.from_frenet(self.line, s, d, v, mode, target_id, info)
-        limit = anti_slip_speed(ref.curvature, self.cfg.vehicle.friction)
+        limit = np.minimum(
+            anti_slip_speed(ref.curvature, self.cfg.vehicle.friction),
+            self.road.cap(s, ego.lane),
+        )
         return dataclasses.replace(ref, speed=np.minimum(ref.speed, limit))

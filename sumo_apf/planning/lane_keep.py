@@ -15,6 +15,7 @@ from sumo_apf.config import GRAVITY, SimConfig
 from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import EgoObservation, Neighbours
+from sumo_apf.planning.road_speed import RoadSpeed
 from sumo_apf.reference import ReferenceTrajectory
 
 _SAMPLE_SPACING = 1.0  # [m] along s; finer than any lane shape feature that matters here
@@ -30,6 +31,7 @@ class LaneKeepPlanner:
         self.cfg = cfg
         self.line = line
         self.layout = layout
+        self.road = RoadSpeed(line, layout, cfg.road)
         self.lane: int | None = None  # the lane being kept, chosen at the first plan
 
     def plan(self, ego: EgoObservation, traffic: Neighbours) -> ReferenceTrajectory:
@@ -40,10 +42,9 @@ class LaneKeepPlanner:
         s = s[(s >= 0.0) & (s <= self.line.length)]
         if s.size < 2:
             s = np.array([max(ego.s - 1.0, 0.0), min(ego.s + 1.0, self.line.length)])
-        centres = self.layout.centres(s)
-        counts = self.layout.lane_count(s)
-        lane = np.minimum(self.lane, counts - 1)  # a lane that ends merges into its neighbour
-        d = np.take_along_axis(centres, lane[:, None], axis=1)[:, 0]
+        d = self.layout.centre(s, self.lane)  # a lane that ends merges into its neighbour
         ref = ReferenceTrajectory.from_frenet(self.line, s, d, self.cfg.ego.desired_speed)
-        limit = anti_slip_speed(ref.curvature, self.cfg.vehicle.friction)
+        limit = np.minimum(
+            anti_slip_speed(ref.curvature, self.cfg.vehicle.friction), self.road.cap(s, self.lane)
+        )
         return dataclasses.replace(ref, speed=np.minimum(ref.speed, limit))

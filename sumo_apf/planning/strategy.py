@@ -27,6 +27,8 @@ from sumo_apf.perception import EgoObservation, Neighbours
 from sumo_apf.planning.apf import HazardField, Obstacle
 from sumo_apf.planning.gdm import GdmPath, plan_path
 from sumo_apf.planning.lane_keep import anti_slip_speed
+from sumo_apf.planning.road_hazards import change_length, is_wall
+from sumo_apf.planning.road_speed import RoadSpeed
 from sumo_apf.planning.speed import (
     CarFollowingMpc,
     LaneChangeSpeedPlanner,
@@ -62,6 +64,7 @@ class ApfPlanner:
         self.cfg = cfg
         self.line = line
         self.layout = layout
+        self.road = RoadSpeed(line, layout, cfg.road)
         self.lane_change_speed = LaneChangeSpeedPlanner(
             cfg.speed, cfg.vehicle, cfg.apf, cfg.longitudinal
         )
@@ -75,9 +78,7 @@ class ApfPlanner:
 
     def lane_centre(self, s: np.ndarray, lane: int) -> np.ndarray:
         """[m] centre offset of ``lane`` at s; where it does not exist, the nearest lane's."""
-        counts = self.layout.lane_count(s)
-        idx = np.clip(lane, 0, counts - 1)
-        return np.take_along_axis(self.layout.centres(s), np.atleast_1d(idx)[..., None], -1)[..., 0]
+        return self.layout.centre(np.atleast_1d(s), lane)
 
     def leader(self, ego: EgoObservation, traffic: Neighbours, lane: int) -> Leader | None:
         """Nearest vehicle ahead whose centre is in ``lane``, within the leader range."""
@@ -98,7 +99,7 @@ class ApfPlanner:
         if lane < 0:
             return False
         s = np.linspace(s0, min(s1, self.line.length), 20)
-        return bool(np.all(self.layout.lane_count(s) > lane))
+        return bool(np.all(self.layout.has_lane(s, lane)))
 
     # -- the cycle ----------------------------------------------------------------------
 
@@ -120,10 +121,14 @@ class ApfPlanner:
             return self._continue_change(ego, traffic)
 
         leader = self.leader(ego, traffic, self.lane)
-        desired = self.cfg.ego.desired_speed
+        desired = self.road.desired(ego.s, self.lane, self.cfg.ego.desired_speed)
+        # A lane-end wall is a TO from one change length away, however fast the ego is
+        horizon = self.cfg.strategy.target_horizon
+        if leader is not None and is_wall(leader.id):
+            horizon = max(horizon, change_length(ego.speed, self.cfg.road))
         is_target = (
             leader is not None
-            and leader.gap < self.cfg.strategy.target_horizon
+            and leader.gap < horizon
             and leader.speed < desired - self.cfg.strategy.slower_margin
         )
         path_time = speed_time = 0.0
@@ -155,10 +160,21 @@ class ApfPlanner:
         worth it (their leader within D_t, if any, is faster than the TO)."""
         lanes = []
         reach = ego.s + self.cfg.strategy.plan_length
+        needed = self.layout.changes_needed(ego.s, self.lane)
+        urgent = needed != 0 and float(self.layout.route_end(ego.s, self.lane)) - ego.s < (
+            abs(needed) * max(ego.speed, 5.0) * self.cfg.road.urgency_time
+        )
         for side in self.cfg.strategy.passing_sides.split(","):
-            lane = self.lane + (1 if side == "left" else -1)
+            step = 1 if side == "left" else -1
+            lane = self.lane + step
             if not self._lane_exists(lane, ego.s, reach):
                 continue
+            if (urgent or is_wall(to.id)) and step * needed <= 0:
+                continue  # the route needs the other side: never away from it
+            if float(self.layout.route_end(ego.s, lane)) < reach + change_length(
+                ego.speed, self.cfg.road
+            ):
+                continue  # a lane that ends before a change out of it could finish
             ahead = self.leader(ego, traffic, lane)
             if (
                 ahead is not None
@@ -197,7 +213,7 @@ class ApfPlanner:
         curvature = path.curvature(self.line.curvature(path.s))[:end]
         return self.lane_change_speed.plan(
             ego.speed, ego.accel, path.s[:end] - ego.s, curvature, others,
-            self.cfg.ego.desired_speed,
+            self.road.desired(ego.s, target_lane, self.cfg.ego.desired_speed),
         )  # fmt: skip
 
     def _continue_change(self, ego: EgoObservation, traffic: Neighbours) -> ReferenceTrajectory:
@@ -217,7 +233,7 @@ class ApfPlanner:
         )
 
     def _follow_speed(self, ego: EgoObservation, leader: Leader | None) -> SpeedPlan:
-        desired = self.cfg.ego.desired_speed
+        desired = self.road.desired(ego.s, self.lane, self.cfg.ego.desired_speed)
         if leader is None:
             return self.car_following.cruise(ego.speed, ego.accel, desired)
         return self.car_following.plan(
@@ -247,5 +263,7 @@ class ApfPlanner:
         ref = ReferenceTrajectory.from_frenet(
             self.line, s, d, v, mode, target_id, info, target_lane
         )
-        limit = anti_slip_speed(ref.curvature, self.cfg.vehicle.friction)
+        limit = np.minimum(
+            anti_slip_speed(ref.curvature, self.cfg.vehicle.friction), self.road.cap(s, lane)
+        )
         return dataclasses.replace(ref, speed=np.minimum(ref.speed, limit))

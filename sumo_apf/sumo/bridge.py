@@ -8,6 +8,7 @@ counter-clockwise from +x.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from types import ModuleType
@@ -15,9 +16,13 @@ from types import ModuleType
 import numpy as np
 
 from sumo_apf.config import VehicleParams
+from sumo_apf.errors import InputError
+from sumo_apf.geometry.corridor import Corridor
 from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import Neighbours
+
+_LOCATE_WINDOW = 15.0  # [m] around the lane-mapped s in which a neighbour is projected
 
 
 def nav_angle_to_yaw(angle_deg):
@@ -43,6 +48,40 @@ class EgoPose:
     speed: float  # [m/s]
 
 
+@dataclass(frozen=True)
+class SumoVType:
+    """What the ego's SUMO vehicle type says about it."""
+
+    type_id: str
+    vclass: str
+    length: float  # [m]
+    width: float  # [m]
+
+    def summary(self, used: VehicleParams) -> dict:
+        return {
+            "sumo_vtype": self.type_id, "vclass": self.vclass, "length_m": used.length,
+            "width_m": used.width, "wheelbase_m": used.lf + used.lr,
+            "front_overhang_m": used.front_overhang,
+            "other_parameters": "configuration (vehicle.*)",
+        }  # fmt: skip
+
+
+def sized_like(vehicle: VehicleParams, vtype: SumoVType, ego_id: str) -> VehicleParams:
+    """The configured plant with the SUMO vehicle's length and width (the ego is the
+    vehicle SUMO's traffic sees). A body too short for the plant's wheelbase and front
+    overhang keeps the wheelbase and shares what is left between the overhangs."""
+    wheelbase = vehicle.lf + vehicle.lr
+    if vtype.length <= wheelbase:
+        raise InputError(
+            f"ego '{ego_id}': SUMO length {vtype.length:.2f} m is not longer than the plant's "
+            f"wheelbase {wheelbase:.2f} m (vehicle.lf + vehicle.lr)"
+        )
+    overhang = min(vehicle.front_overhang, 0.5 * (vtype.length - wheelbase))
+    return dataclasses.replace(
+        vehicle, length=vtype.length, width=vtype.width, front_overhang=overhang
+    )
+
+
 class SumoBridge:
     """Reads the ego and its neighbours from SUMO and writes the ego back."""
 
@@ -56,7 +95,7 @@ class SumoBridge:
         tc = api.constants
         self._vars = (
             tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION,
-            tc.VAR_LENGTH, tc.VAR_WIDTH,
+            tc.VAR_LENGTH, tc.VAR_WIDTH, tc.VAR_LANE_ID, tc.VAR_LANEPOSITION,
         )  # fmt: skip
         self._context_domain = tc.CMD_GET_VEHICLE_VARIABLE
 
@@ -112,6 +151,13 @@ class SumoBridge:
             self.ego_id, self._context_domain, self.perception_range, list(self._vars)
         )
 
+    def ego_vtype(self) -> SumoVType:
+        veh = self.api.vehicle
+        return SumoVType(
+            veh.getTypeID(self.ego_id), veh.getVehicleClass(self.ego_id),
+            float(veh.getLength(self.ego_id)), float(veh.getWidth(self.ego_id)),
+        )  # fmt: skip
+
     def take_control(self) -> None:
         """Switch off SUMO's speed and lane-change control of the ego; give it our size."""
         veh = self.api.vehicle
@@ -137,39 +183,65 @@ class SumoBridge:
         # keepRoute=1: map onto the ego's route edges (any lane), so SUMO knows its lane.
         veh.moveToXY(self.ego_id, "", -1, xf, yf, float(yaw_to_nav_angle(yaw)), 1)
 
-    def neighbours(self, line: ReferenceLine, layout: LaneLayout) -> Neighbours:
-        """Vehicles within the perception range, with Frenet coordinates on ``line``."""
+    def neighbours(
+        self,
+        line: ReferenceLine,
+        layout: LaneLayout,
+        corridor: Corridor | None = None,
+        s_ego: float = 0.0,
+    ) -> Neighbours:
+        """Vehicles within the perception range, with Frenet coordinates on ``line``.
+
+        With a ``corridor``, road membership decides: a vehicle on one of the corridor's
+        lanes gets s near that lane's own mapping and d from its position; one on a lane
+        feeding the corridor (an on-ramp) is placed where it will enter; any other vehicle
+        is on another road (lane -1; s, d by plain projection, for contacts and logs).
+        """
         results = self.api.vehicle.getContextSubscriptionResults(self.ego_id)
         # Sorted: SUMO's order is not reproducible, and the QPs' row order follows it.
         ids = tuple(sorted(v for v in results if v != self.ego_id))
         if not ids:
             return Neighbours.empty()
-        pos_v, ang_v, spd_v, acc_v, len_v, wid_v = self._vars
-        # One pass over the vehicles into one (n, 7) array; then whole-array maths.
+        pos_v, ang_v, spd_v, acc_v, len_v, wid_v, lane_v, lpos_v = self._vars
+        rows = [results[v] for v in ids]
+        # One pass over the vehicles into one (n, 8) array; then whole-array maths.
         table = np.array(
-            [
-                (*r[pos_v][:2], r[ang_v], r[spd_v], r[acc_v], r[len_v], r[wid_v])
-                for r in (results[v] for v in ids)
-            ],
+            [(*r[pos_v][:2], r[ang_v], r[spd_v], r[acc_v], r[len_v], r[wid_v], r[lpos_v])
+             for r in rows],
             dtype=float,
-        )
+        )  # fmt: skip
         yaw = nav_angle_to_yaw(table[:, 2])
         length = table[:, 5].copy()
         x, y = front_to_point(table[:, 0], table[:, 1], yaw, 0.5 * length)
-        s, d = line.to_frenet(x, y)
+        if corridor is None:
+            s, d = line.to_frenet(x, y)
+            lane = layout.nearest_lane(s, d)
+        else:
+            s, d, lane = self._on_corridor(line, layout, corridor, s_ego, rows, table, x, y)
         return Neighbours(
-            ids,
-            x,
-            y,
-            yaw,
-            table[:, 3].copy(),
-            table[:, 4].copy(),
-            length,
-            table[:, 6].copy(),
-            s,
-            d,
-            layout.nearest_lane(s, d),
+            ids, x, y, yaw, table[:, 3].copy(), table[:, 4].copy(), length,
+            table[:, 6].copy(), s, d, lane,
+        )  # fmt: skip
+
+    def _on_corridor(self, line, layout, corridor, s_ego, rows, table, x, y):
+        lane_v = self._vars[6]
+        # The front bumper's lane position; the footprint centre is half a length back.
+        s_est, lane, feeder = corridor.locate(
+            [r[lane_v] for r in rows], table[:, 7] - 0.5 * table[:, 5], s_ego
         )
+        on = lane >= 0
+        s, d = line.to_frenet(x, y)  # other roads: for contacts and logs only
+        mine = on & ~feeder
+        if mine.any():
+            s_w, d_w = line.to_frenet_window(
+                x[mine], y[mine], s_est[mine] - _LOCATE_WINDOW, s_est[mine] + _LOCATE_WINDOW
+            )
+            s[mine], d[mine] = s_w, d_w
+            lane[mine] = layout.nearest_lane(s_w, d_w)
+        if feeder.any():  # not on the road yet: where it will enter, on the lane it joins
+            s[feeder] = s_est[feeder]
+            d[feeder] = layout.centre(s_est[feeder], lane[feeder])
+        return s, d, lane
 
     def collisions(self) -> list[dict]:
         """SUMO's own collision reports of this step that involve the ego."""

@@ -1,12 +1,26 @@
-"""From a SUMO network and a route to the reference line and lane layout.
+"""From a SUMO network and a route to the reference line, lane layout and corridor.
 
-The reference lane is the rightmost lane of each route edge that the ego's vehicle
-class may use; between edges it follows the junction-internal lanes of the
-connection from that lane to the next edge (to its reference lane when connected).
+The reference line follows a *chain* of lanes through the route: on each edge the lane
+the route can be followed furthest on without a lane change (SUMO's "best lanes"), into
+the next edge through the junction-internal lanes of its connection. Where the chain's
+lane does not continue (an acceleration lane, a lane drop) the chain moves over to the
+lane that does, blended over the edge's last ``_BLEND_LENGTH``. The chain is resampled
+every metre and smoothed within a box of its points (``geometry.smoothing``), so the
+line's curvature is the road's, without spikes where lanes are added, at merge kinks or
+polyline corners.
+
+Every lane of the route's edges is then projected onto that line: its centre offset
+d(s) (lanes to the right at d < 0), width, speed limit and the interval of s where it
+exists, as a ``LaneLayout`` whose lane indices are stable along the route (lanes are
+numbered by their order across the road, matched edge to edge through connections,
+so left-hand networks and lanes appearing on either side need no special case). The
+smoothing's own shift of the chain is removed from the offsets, so a lane's centre is
+where SUMO's lane shape is, except within the box at a corner.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -15,11 +29,18 @@ import numpy as np
 import sumolib
 
 from sumo_apf.errors import GeometryError, InputError
+from sumo_apf.geometry.corridor import Corridor, CorridorLane
 from sumo_apf.geometry.lanes import LaneLayout, LaneSection
 from sumo_apf.geometry.refline import ReferenceLine
+from sumo_apf.geometry.smoothing import resample, smooth_polyline
 
-# [m] .net.xml coordinates are rounded to 0.01 m: uniform error, sigma = 0.01 / sqrt(12).
-SUMO_COORDINATE_NOISE = 0.01 / np.sqrt(12.0)
+_SPACING = 1.0  # [m] resampling of the chain and of lane shapes; the layout's s grid
+# [m] a corner is rounded off within this box; the tracker follows 0.15 m p90 on top.
+SMOOTHING_BOUND = 0.3
+_BLEND_LENGTH = 150.0  # [m] the chain moves to a continuing lane over this (or the edge)
+_SEARCH_MARGIN = 30.0  # [m] + 5 %: window of s around an edge's chain position for projection
+_JUNCTION_GAP = 80.0  # [m] a lane absent for at most this between two edges is bridged
+_SECTION_TOLERANCE = 0.01  # [m] grid rows closer than this are one layout section
 
 
 @dataclass(frozen=True)
@@ -28,6 +49,7 @@ class RouteGeometry:
     layout: LaneLayout
     edge_ids: tuple[str, ...]
     speed_limit: float  # [m/s] the fastest lane limit along the route
+    corridor: Corridor | None = None
 
 
 def speed_limit(net, edge_ids: list[str], vclass: str = "passenger") -> float:
@@ -73,35 +95,125 @@ def _read_net(path: str, *_version: int) -> sumolib.net.Net:
 
 
 def _drivable_lanes(edge, vclass: str) -> list:
-    return [lane for lane in edge.getLanes() if lane.allows(vclass)]
+    """The lanes of ``edge`` that ``vclass`` may use, ordered right to left by geometry
+    (in a left-hand network SUMO's lane 0 is the leftmost)."""
+    lanes = [lane for lane in edge.getLanes() if lane.allows(vclass)]
+    if len(lanes) < 2:
+        return lanes
+    a, b = (np.asarray(lanes[i].getShape(), float) for i in (0, 1))
+    mid = len(a) // 2
+    ta = a[min(mid + 1, len(a) - 1)] - a[max(mid - 1, 0)]
+    rel = b[len(b) // 2] - a[mid]
+    left_of = ta[0] * rel[1] - ta[1] * rel[0] > 0  # lane 1 left of lane 0: SUMO's order
+    return lanes if left_of else lanes[::-1]
 
 
-def _internal_chain(net, connection) -> list[np.ndarray]:
-    """Shapes of the internal lanes a connection passes through (possibly split in two)."""
-    shapes = []
+def _via_shapes(net, connection) -> list[tuple[str, np.ndarray]]:
+    """(id, shape) of the internal lanes a connection passes through (possibly split)."""
+    out = []
     lane_id = connection.getViaLaneID()
     seen = set()
     while lane_id and lane_id not in seen:
         seen.add(lane_id)
         lane = net.getLane(lane_id)
-        shapes.append(np.asarray(lane.getShape(), dtype=float))
-        nxt = [c for c in lane.getOutgoing() if c.getViaLaneID()]
-        internal_next = [c.getViaLaneID() for c in nxt if c.getViaLaneID().startswith(":")]
-        lane_id = internal_next[0] if internal_next else ""
-    return shapes
+        out.append((lane_id, np.asarray(lane.getShape(), dtype=float)))
+        nxt = [c.getViaLaneID() for c in lane.getOutgoing() if c.getViaLaneID()]
+        lane_id = next((v for v in nxt if v.startswith(":")), "")
+    return out
 
 
-def _connection(from_lane, to_edge, preferred_to):
-    conns = [c for c in from_lane.getOutgoing() if c.getTo() == to_edge]
-    for c in conns:
-        if c.getToLane() is preferred_to:
-            return c
-    return conns[0] if conns else None
+def _connections(from_lane, to_lanes: list) -> list:
+    allowed = {id(x) for x in to_lanes}
+    return [c for c in from_lane.getOutgoing() if id(c.getToLane()) in allowed]
+
+
+def _lane_indices(edges: list[list]) -> list[list[int]]:
+    """Stable lane indices: rank across the road plus a shift per edge that makes
+    connected lanes share an index (the most common shift; ties: the geometrically
+    closest pair); the rightmost lane anywhere is 0."""
+    shifts = [0]
+    for i in range(1, len(edges)):
+        votes: dict[int, list[float]] = {}
+        for a_rank, a in enumerate(edges[i - 1]):
+            end = np.asarray(a.getShape()[-1])
+            for c in _connections(a, edges[i]):
+                b_rank = edges[i].index(c.getToLane())
+                gap = float(np.hypot(*(np.asarray(c.getToLane().getShape()[0]) - end)))
+                votes.setdefault(a_rank + shifts[-1] - b_rank, []).append(gap)
+        # not connected: the spline bridges the gap; keep the right lanes aligned
+        best = max(votes, key=lambda k: (len(votes[k]), -min(votes[k])), default=shifts[-1])
+        shifts.append(best)
+    low = min(shifts)
+    return [
+        [r + sh - low for r in range(len(lanes))] for lanes, sh in zip(edges, shifts, strict=True)
+    ]
+
+
+def _reach(edges: list[list]) -> list[dict[int, float]]:
+    """[m] per edge and lane rank: how far the route can be followed from that lane's
+    start without a lane change (SUMO's best-lanes length)."""
+    reach: list[dict[int, float]] = [{} for _ in edges]
+    for i in range(len(edges) - 1, -1, -1):
+        for r, lane in enumerate(edges[i]):
+            ahead = 0.0
+            if i + 1 < len(edges):
+                nxt = [edges[i + 1].index(c.getToLane()) for c in _connections(lane, edges[i + 1])]
+                ahead = max((reach[i + 1][k] for k in nxt), default=0.0)
+            reach[i][r] = lane.getLength() + ahead
+    return reach
+
+
+def _chain(edges, index, reach) -> list[tuple[int, int]]:
+    """(lane rank at the edge's start, lane rank at its end) per edge: the lanes whose
+    centres the reference line follows."""
+    start = max(range(len(edges[0])), key=lambda r: (reach[0][r], -r))
+    out = []
+    cur = start
+    for i in range(len(edges)):
+        end = cur
+        if i + 1 < len(edges):
+            succ = _connections(edges[i][cur], edges[i + 1])
+            if not succ:  # this lane does not continue: move to the best one that does
+                cont = [r for r in range(len(edges[i])) if _connections(edges[i][r], edges[i + 1])]
+                if cont:
+                    end = max(cont, key=lambda r: (reach[i][r], -abs(r - cur)))
+        out.append((cur, end))
+        if i + 1 < len(edges):
+            succ = _connections(edges[i][end], edges[i + 1])
+            ranks = [edges[i + 1].index(c.getToLane()) for c in succ]
+            here = index[i][end]
+            cur = (
+                max(ranks, key=lambda r: (reach[i + 1][r], -abs(index[i + 1][r] - here)))
+                if ranks
+                else min(range(len(edges[i + 1])), key=lambda r: abs(index[i + 1][r] - here))
+            )
+    return out
+
+
+def _blend(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Points moving from polyline a to the parallel polyline b over b's last
+    ``_BLEND_LENGTH`` (a smoothstep in the fraction of the blend)."""
+    pa, sa = resample(a, _SPACING)
+    n = len(pa)
+    pb, _ = resample(b, sa[-1] / max(n - 1, 1))
+    pb = pb[:n] if len(pb) >= n else np.vstack([pb, np.repeat(pb[-1:], n - len(pb), 0)])
+    start = max(sa[-1] - _BLEND_LENGTH, 0.0)
+    f = np.clip((sa - start) / max(sa[-1] - start, 1e-9), 0.0, 1.0)
+    w = (f * f * (3.0 - 2.0 * f))[:, None]
+    return (1.0 - w) * pa + w * pb
+
+
+def _project_shape(line, shape, s_lo, s_hi, residual) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(arc length along the shape, s, d) of a lane shape's 1 m samples; d has the
+    smoothing's shift of the chain removed."""
+    pts, arc = resample(shape, _SPACING)
+    s, d = line.to_frenet_window(pts[:, 0], pts[:, 1], s_lo, s_hi)
+    return arc, s, d - np.interp(s, *residual)
 
 
 def route_geometry(net, edge_ids: list[str], vclass: str = "passenger") -> RouteGeometry:
-    """Reference line and lane layout along ``edge_ids`` (normal edges, in order)."""
-    edges = []
+    """Reference line, lane layout and corridor along ``edge_ids`` (in order)."""
+    edges, ids = [], []
     for eid in edge_ids:
         if not net.hasEdge(eid):
             raise GeometryError(f"route edge '{eid}' is not in the network")
@@ -111,31 +223,218 @@ def route_geometry(net, edge_ids: list[str], vclass: str = "passenger") -> Route
         lanes = _drivable_lanes(edge, vclass)
         if not lanes:
             raise GeometryError(f"route edge '{eid}' has no lane that allows '{vclass}'")
-        edges.append((edge, lanes))
+        edges.append(lanes)
+        ids.append(eid)
     if not edges:
         raise GeometryError("the route has no drivable edge")
+    index = _lane_indices(edges)
+    reach = _reach(edges)
+    chain = _chain(edges, index, reach)
 
-    pieces: list[np.ndarray] = []
-    starts: list[np.ndarray] = []  # first point of each edge's reference lane
-    for i, (_edge, lanes) in enumerate(edges):
-        ref = lanes[0]
-        shape = np.asarray(ref.getShape(), dtype=float)
-        starts.append(shape[0])
+    # The chain's raw points, and where each edge starts along them.
+    pieces, edge_start_raw = [], []
+    arc = 0.0
+    for i, (r0, r1) in enumerate(chain):
+        shape = np.asarray(edges[i][r0].getShape(), float)
+        if r1 != r0:
+            shape = _blend(shape, np.asarray(edges[i][r1].getShape(), float))
+        edge_start_raw.append(arc)
         pieces.append(shape)
+        arc += float(np.sum(np.hypot(*np.diff(shape, axis=0).T)))
         if i + 1 < len(edges):
-            nxt_edge, nxt_lanes = edges[i + 1]
-            conn = _connection(ref, nxt_edge, nxt_lanes[0])
-            if conn is None:
-                # No connection from the reference lane; the spline bridges the gap.
+            nxt = edges[i + 1][chain[i + 1][0]]
+            conn = next((c for c in _connections(edges[i][r1], [nxt])), None)
+            for _vid, vshape in _via_shapes(net, conn) if conn is not None else []:
+                pieces.append(vshape)
+                arc += float(np.sum(np.hypot(*np.diff(vshape, axis=0).T)))
+    raw, raw_s = resample(np.concatenate(pieces), _SPACING)
+    if raw_s[-1] < 2.0 * _SPACING:
+        raise GeometryError("the route is too short for a reference line")
+    line = ReferenceLine(smooth_polyline(raw, SMOOTHING_BOUND))
+    # The smoothing's shift of the chain, e(s): taken off every lane's offset below.
+    rs, rd = line.to_frenet_window(
+        raw[:, 0], raw[:, 1], raw_s - _window(raw_s), raw_s + _window(raw_s)
+    )
+    order = np.argsort(rs)
+    residual = (rs[order], rd[order])
+    scale = line.length / max(raw_s[-1], 1e-9)
+
+    grid = np.arange(0.0, line.length, _SPACING)
+    n_idx = max(max(ix) for ix in index) + 1
+    C = np.full((len(grid), n_idx), np.nan)
+    W, V = C.copy(), C.copy()
+    edge_of_row = np.zeros(len(grid), dtype=int)
+    stops: list[list[float]] = [[] for _ in range(n_idx)]  # [m] where each lane stops serving
+    stretches: list[CorridorLane] = []
+    for i, lanes in enumerate(edges):
+        s_mid = edge_start_raw[i] * scale
+        length = max(lane.getLength() for lane in lanes)
+        lo, hi = s_mid - _window(s_mid) - _SEARCH_MARGIN, s_mid + length * 1.05 + _SEARCH_MARGIN
+        for r, lane in enumerate(lanes):
+            a, s, d = _project_shape(line, lane.getShape(), lo, hi, residual)
+            k = index[i][r]
+            # a row stands for [s, s + 1 m): present if the lane covers half of it; the
+            # route's first and last lanes reach its ends
+            first = -math.inf if i == 0 else s[0] - 0.5 * _SPACING
+            last = math.inf if i + 1 == len(edges) else s[-1] - 0.5 * _SPACING
+            rows = (grid >= first) & (grid <= last)
+            C[rows, k] = np.interp(grid[rows], s, d)
+            W[rows, k] = lane.getWidth()
+            V[rows, k] = lane.getSpeed()
+            if r == chain[i][0]:
+                edge_of_row[rows] = i
+            continues = i + 1 == len(edges) or bool(_connections(lane, edges[i + 1]))
+            if not continues:  # the route leaves this lane here (an exit, a turn elsewhere)
+                stops[k].append(float(s[-1]))
+            stretches.append(CorridorLane(lane.getID(), k, a * _pos_scale(lane, a), s))
+        if i + 1 < len(edges):
+            stretches += _junction_stretches(net, line, edges, index, i, hi, residual)
+            stretches += _feeder_stretches(net, edges, index, i + 1, stretches, set(ids))
+    _bridge_junctions(C, W, V)
+    E = _route_ends(grid, C, stops, line.length)
+    sections = _sections(grid, C, W, V, E, [ids[i] for i in edge_of_row])
+    return RouteGeometry(
+        line, LaneLayout(sections), tuple(ids), speed_limit(net, ids, vclass), Corridor(stretches)
+    )
+
+
+def _window(s):
+    """[m] how far a point's s may be from its raw arc length (smoothing shortens)."""
+    return 0.05 * np.asarray(s) + _SEARCH_MARGIN
+
+
+def _pos_scale(lane, arc: np.ndarray) -> float:
+    """SUMO lane positions run over the lane's length, which may differ from its shape's."""
+    return lane.getLength() / max(float(arc[-1]), 1e-9)
+
+
+def _junction_stretches(net, line, edges, index, i, s_end, residual) -> list[CorridorLane]:
+    """Internal lanes of the connections from edge i's lanes into edge i+1's."""
+    out = []
+    lo = s_end - max(lane.getLength() for lane in edges[i]) * 1.05 - _SEARCH_MARGIN
+    for a in edges[i]:
+        for c in _connections(a, edges[i + 1]):
+            k = index[i + 1][edges[i + 1].index(c.getToLane())]
+            for vid, vshape in _via_shapes(net, c):
+                if np.sum(np.hypot(*np.diff(vshape, axis=0).T)) < 0.05:
+                    continue  # a zero-length internal lane: nothing to stand on
+                arc, s, _ = _project_shape(line, vshape, lo, s_end + 2 * _SEARCH_MARGIN, residual)
+                out.append(CorridorLane(vid, k, arc * _pos_scale(net.getLane(vid), arc), s))
+    return out
+
+
+def _feeder_stretches(net, edges, index, i, known, route_ids) -> list[CorridorLane]:
+    """Lanes outside the route that lead into edge i's lanes (on-ramps, side roads): a
+    vehicle on one is placed where it will enter, at the start of the lane it joins."""
+    starts = {st.lane_id: st for st in known}
+    out = []
+    for r, lane in enumerate(edges[i]):
+        target = starts.get(lane.getID())
+        if target is None:
+            continue
+        for edge in lane.getEdge().getIncoming():
+            if edge.getID() in route_ids:
                 continue
-            pieces.extend(_internal_chain(net, conn))
-    line = ReferenceLine(np.concatenate(pieces), position_noise=SUMO_COORDINATE_NOISE)
-    s_starts, _ = line.to_frenet(np.array([p[0] for p in starts]), np.array([p[1] for p in starts]))
-    s_starts = np.maximum.accumulate(s_starts)
-    s_starts[0] = 0.0
-    sections = [
-        LaneSection(float(s0), tuple(lane.getWidth() for lane in lanes), edge.getID())
-        for s0, (edge, lanes) in zip(s_starts, edges, strict=True)
-    ]
-    ids = tuple(e.getID() for e, _ in edges)
-    return RouteGeometry(line, LaneLayout(sections), ids, speed_limit(net, list(ids), vclass))
+            for src in edge.getLanes():
+                for c in src.getOutgoing():
+                    if c.getToLane() is not lane:
+                        continue
+                    via = sum(net.getLane(v).getLength() for v, _ in _via_shapes(net, c))
+                    total = src.getLength() + via
+                    pos = np.array([0.0, src.getLength()])
+                    s_in = float(target.s[0])
+                    s = np.array([s_in - total, s_in - via])
+                    out.append(CorridorLane(src.getID(), index[i][r], pos, s, feeder=True))
+    return out
+
+
+def _bridge_junctions(C, W, V) -> None:
+    """Fill a lane's absence of at most ``_JUNCTION_GAP`` between two stretches where
+    it exists (the junction between two edges) by linear interpolation, in place."""
+    n = C.shape[0]
+    rows = np.arange(n)
+    for k in range(C.shape[1]):
+        have = ~np.isnan(C[:, k])
+        if not have.any():
+            continue
+        idx = np.flatnonzero(have)
+        gaps = np.flatnonzero(np.diff(idx) > 1)
+        for g in gaps:
+            a, b = idx[g], idx[g + 1]
+            if b - a - 1 > _JUNCTION_GAP / _SPACING:
+                continue
+            sl = rows[a + 1 : b]
+            for M in (C, W):
+                M[sl, k] = np.interp(sl, [a, b], [M[a, k], M[b, k]])
+            V[sl, k] = min(V[a, k], V[b, k])
+    # Rows with no lane at all (a gap longer than the bridge): the nearest row's lanes.
+    empty = np.all(np.isnan(C), axis=1)
+    if empty.any() and not empty.all():
+        src = np.flatnonzero(~empty)
+        near = src[np.clip(np.searchsorted(src, rows[empty]), 0, len(src) - 1)]
+        C[empty], W[empty], V[empty] = C[near], W[near], V[near]
+
+
+def _route_ends(grid, C, stops, length) -> np.ndarray:
+    """[m] per grid row and lane: the s where the route needs another lane (the lane
+    ends, or the route does not continue from it); inf where it can be followed to the
+    route's end (SUMO's best-lanes length, as an absolute s)."""
+    E = np.full(C.shape, np.nan)
+    for k in range(C.shape[1]):
+        have = ~np.isnan(C[:, k])
+        # end of each run of rows where the lane exists
+        run_end = np.full(len(grid), np.nan)
+        last = np.nan
+        for j in range(len(grid) - 1, -1, -1):
+            if not have[j]:
+                last = np.nan
+                continue
+            if np.isnan(last):
+                last = grid[j] if j + 1 < len(grid) else math.inf
+            run_end[j] = last
+        stop = np.sort(np.asarray(stops[k]))
+        nxt = (
+            stop[np.minimum(np.searchsorted(stop, grid - _SPACING), len(stop) - 1)]
+            if len(stop)
+            else np.full(len(grid), math.inf)
+        )
+        nxt = np.where(nxt >= grid - _SPACING, nxt, math.inf)
+        E[have, k] = np.minimum(run_end, nxt)[have]
+    E[length - _SPACING <= E] = math.inf
+    return E
+
+
+def _sections(grid, C, W, V, E, edge_ids) -> list[LaneSection]:
+    """Grid rows merged into sections where the lanes are the same within tolerance."""
+    sections = []
+    prev = None
+    for j in range(len(grid)):
+        present = np.flatnonzero(~np.isnan(C[j]))
+        lo, hi = int(present[0]), int(present[-1])
+        c, w, v, e = (M[j, lo : hi + 1].copy() for M in (C, W, V, E))
+        if np.isnan(c).any():  # a lane missing between two present ones: interpolate
+            ok = ~np.isnan(c)
+            x = np.arange(len(c))
+            c, w, v = (np.interp(x, x[ok], m[ok]) for m in (c, w, v))
+            e = np.where(ok, e, grid[j])  # not a lane to drive on
+        key = (lo, hi, tuple(e.tolist()), tuple(v.tolist()))
+        if (
+            prev is not None
+            and prev[0] == key
+            and np.all(np.abs(prev[1] - c) < _SECTION_TOLERANCE)
+            and np.all(np.abs(prev[2] - w) < _SECTION_TOLERANCE)
+        ):
+            continue
+        prev = (key, c, w)
+        sections.append(
+            LaneSection(
+                float(grid[j]),
+                tuple(w.tolist()),
+                edge_ids[j],
+                tuple(c.tolist()),
+                lo,
+                tuple(v.tolist()),
+                tuple(e.tolist()),
+            )  # fmt: skip
+        )
+    return sections

@@ -1,0 +1,58 @@
+"""The speed the road allows ahead: lane limits and curves, approached in time.
+
+Per lane, on a 1 m grid of the reference line's s:
+
+    v_road(s) = min(limit(s) * speed_limit_factor, sqrt(a_lat / |kappa(s)|))
+
+then a backward pass, v(s) <= sqrt(v(s + ds)^2 + 2 a_dec ds), so that at any s the cap
+already allows for every slower stretch ahead at the anticipation deceleration a_dec.
+The planners take min(desired speed, v(s_ego)) as the speed they aim for, and cap their
+reference's speeds by v along it, so a 90 deg turn or a tight ramp is entered at the speed
+it allows and the braking for it starts early enough.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sumo_apf.config import RoadParams
+from sumo_apf.geometry.lanes import LaneLayout
+from sumo_apf.geometry.refline import ReferenceLine
+
+_SPACING = 1.0  # [m] grid of the profile: finer than any curve that matters to a car
+_CURVATURE_WINDOW = 5  # [-] grid points: the cap uses the peak curvature within +-this
+
+
+class RoadSpeed:
+    def __init__(self, line: ReferenceLine, layout: LaneLayout, params: RoadParams) -> None:
+        self.params = params
+        s = np.arange(0.0, line.length + _SPACING, _SPACING)
+        s[-1] = min(s[-1], line.length)
+        kappa = np.abs(line.curvature(s))
+        # A car's footprint spans a few metres: the cap holds over the whole bend
+        win = np.lib.stride_tricks.sliding_window_view(
+            np.pad(kappa, _CURVATURE_WINDOW, mode="edge"), 2 * _CURVATURE_WINDOW + 1
+        )
+        kappa = win.max(axis=-1)
+        lanes = np.arange(layout.max_lanes)
+        # lane k's own curvature: kappa / (1 - kappa d_k), with d_k its offset
+        d = layout.centre(s[:, None], lanes[None, :])
+        lane_kappa = kappa[:, None] / np.maximum(1.0 - kappa[:, None] * d, 0.2)
+        curve = np.sqrt(params.max_lateral_accel / np.maximum(lane_kappa, 1e-9))
+        limit = layout.speed_limit(s[:, None], lanes[None, :]) * params.speed_limit_factor
+        v2 = np.minimum(curve, limit) ** 2
+        # backward pass: v^2(s) <= v^2(s + ds) + 2 a ds
+        step = 2.0 * params.anticipation_decel * np.diff(s)
+        for j in range(len(s) - 2, -1, -1):
+            np.minimum(v2[j], v2[j + 1] + step[j], out=v2[j])
+        self._s = s
+        self._v = np.sqrt(v2)  # (n_s, n_lanes)
+
+    def cap(self, s: np.ndarray | float, lane: int) -> np.ndarray:
+        """[m/s] the road's speed cap for ``lane`` at s (clamped to the lanes present)."""
+        k = int(np.clip(lane, 0, self._v.shape[1] - 1))
+        return np.interp(s, self._s, self._v[:, k])
+
+    def desired(self, s: float, lane: int, desired: float) -> float:
+        """[m/s] the speed to aim for at s: the ego's desired speed within the road's cap."""
+        return float(min(desired, self.cap(s, lane)))
