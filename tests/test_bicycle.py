@@ -114,3 +114,26 @@ def test_euler_entries_equal_identity_plus_dt_times_continuous(speed: float, dt:
     Ad, Bd = bicycle.euler_matrices(VEH, speed, dt, MPC)
     np.testing.assert_allclose(Ad, np.eye(4) + dt * A, rtol=1e-14, atol=1e-15)
     np.testing.assert_allclose(Bd, dt * B, rtol=1e-14, atol=1e-15)
+
+
+@pytest.mark.parametrize("speed", [15.0, 20.0, 30.0, 40.0])
+def test_friction_steer_limit_is_the_steady_turn_at_that_acceleration(speed: float) -> None:
+    """The linear model's steady state at the bound turns at the requested lateral
+    acceleration (to the atan's curvature, < 0.5 % above 15 m/s)."""
+    a = 0.9 * VEH.friction * 9.81
+    limit = bicycle.friction_steer_limit(VEH, speed, a)
+    assert limit < VEH.max_steer
+    ay = speed * bicycle.steady_state_yaw_rate(VEH, speed, limit)
+    assert ay == pytest.approx(a, rel=5e-3)
+
+
+def test_friction_steer_limit_falls_with_speed_within_the_actuator_limit() -> None:
+    a = 0.9 * VEH.friction * 9.81
+    speeds = np.linspace(0.0, 45.0, 91)
+    limits = np.array([bicycle.friction_steer_limit(VEH, v, a) for v in speeds])
+    assert limits[0] == VEH.max_steer  # standstill: the actuator binds, no division by 0
+    assert np.all(limits <= VEH.max_steer) and np.all(limits > 0.0)
+    assert np.all(np.diff(limits) <= 0.0)
+    # K_us a is the understeer margin over the kinematic angle: ~0.02 rad at 0.9 mu g
+    margin = bicycle.understeer_gradient(VEH) * a
+    assert limits[-1] == pytest.approx(np.arctan(VEH.wheelbase * a / 45.0**2) + margin)

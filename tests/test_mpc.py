@@ -458,3 +458,37 @@ def test_a_failed_fast_solve_is_solved_again_with_the_defaults(monkeypatch) -> N
     assert cmd.ok and mpc.failures == 0
     assert cmd.status == "Solved" and cmd.iterations > 100  # both solves counted
     assert cmd.steer == pytest.approx(expected.steer, abs=1e-6)
+
+
+# ---------------------------------------------------------------- the tick's steering bound
+
+
+def test_the_ticks_steer_limit_bounds_every_command() -> None:
+    """A reference 10 m away at 30 m/s under a 0.05 rad bound (the friction limit there):
+    the command climbs at the rate limit to the bound and stays on it."""
+    mpc = LateralMpc(VEH, PARAMS, DT)
+    n, prev, cmds = PARAMS.horizon, 0.0, []
+    for _ in range(20):
+        cmd = mpc.step(LateralProblem(30.0, 0, 0, 0, 0, prev, np.full(n, 10.0), np.zeros(n), 0.05))
+        assert cmd.ok
+        cmds.append(prev := cmd.steer)
+    assert np.all(np.abs(cmds) <= 0.05 + TOL)
+    assert cmds[-1] == pytest.approx(0.05, abs=1e-6)
+    assert_within_limits(np.array(cmds))
+
+
+def test_a_previous_command_beyond_the_limit_comes_in_at_the_rate() -> None:
+    """The bound fell below u_{-1} (the speed rose): the QP stays feasible and the
+    command moves toward the bound at the rate limit, however hard the reference pulls."""
+    mpc = LateralMpc(VEH, PARAMS, DT)
+    n = PARAMS.horizon
+    cmd = mpc.step(LateralProblem(30.0, 0, 0, 0, 0, 0.3, np.full(n, 10.0), np.zeros(n), 0.05))
+    assert cmd.ok
+    assert cmd.steer == pytest.approx(0.3 - RATE, abs=1e-9)
+
+
+def test_a_nan_steer_limit_falls_back() -> None:
+    mpc = LateralMpc(VEH, PARAMS, DT)
+    cmd = mpc.step(nominal(steer_limit=math.nan))
+    assert not cmd.ok and cmd.status == "NonFinite" and mpc.failures == 1
+    assert cmd.steer == nominal().steer

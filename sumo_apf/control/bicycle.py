@@ -15,6 +15,8 @@ singular at u = 0, so the speed is floored at ``LateralMpcParams.min_speed``.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from sumo_apf.config import LateralMpcParams, VehicleParams
@@ -100,3 +102,17 @@ def understeer_gradient(vehicle: VehicleParams) -> float:
 def steady_state_yaw_rate(vehicle: VehicleParams, speed: float, steer: float) -> float:
     """[rad/s] u delta / (L + K_us u^2), the textbook steady-state yaw rate."""
     return speed * steer / (vehicle.wheelbase + understeer_gradient(vehicle) * speed**2)
+
+
+def friction_steer_limit(vehicle: VehicleParams, speed: float, lateral_accel: float) -> float:
+    """[rad] the steady-state road-wheel angle that turns at ``lateral_accel`` [m/s^2] at
+    ``speed`` [m/s]: atan(L a / u^2) + K_us a (kinematic turn plus the understeer the
+    tyres need at that acceleration), within the actuator's ``max_steer``.
+
+    Bounding the steering by it at a = (share of) mu g keeps a steady turn inside the
+    friction circle at any speed; at low speed the actuator limit binds instead.
+    """
+    u2 = float(speed) * float(speed)
+    kinematic = math.atan2(vehicle.wheelbase * lateral_accel, u2)  # pi/2 at standstill
+    limit = kinematic + understeer_gradient(vehicle) * lateral_accel
+    return min(max(limit, 0.0), vehicle.max_steer)

@@ -16,7 +16,10 @@ W = [q_psi, q_Y, q_psi, ...] the cost
 
 is 1/2 z'Hz + f'z with H = 2 (Theta' W Theta + R I) and 2 rho on eps, f = 2 Theta' W
 (c - y_ref). Rows: |y_k - y_ref,k| <= [e_psi, e_Y] + eps (4 N_p), |delta_k| <=
-delta_max (2 N_c), |Du_k| <= delta_rate_max dt (2 N_c), eps >= 0.
+delta_max (2 N_c), |Du_k| <= delta_rate_max dt (2 N_c), eps >= 0. delta_max is the tick's
+``LateralProblem.steer_limit`` (the tracker's friction limit at the speed) within the
+actuator's ``max_steer``, widened to |u_{-1}| - (k+1) delta_rate_max dt where u_{-1} lies
+beyond it, so the rows are always feasible.
 
 Why condensed: it is the same QP as the sparse form with the states as variables
 (``tests/test_mpc.py`` solves both and compares the optimum), with N_c + 1 instead of
@@ -79,6 +82,9 @@ class LateralProblem:
     steer: float  # [rad] steering command applied at the previous tick (u_{-1})
     y_ref: np.ndarray  # [m] (N_p,) reference Y at prediction steps 1..N_p, local frame
     psi_ref: np.ndarray  # [rad] (N_p,) reference heading at steps 1..N_p, local frame
+    # [rad] |delta| bound of this tick (e.g. the friction limit at the speed, see
+    # ``bicycle.friction_steer_limit``); the actuator's ``max_steer`` bounds it in any case
+    steer_limit: float = math.inf
 
 
 @dataclass(frozen=True)
@@ -104,6 +110,8 @@ class LateralMpc:
         self.failures = 0
         self._last_steer = 0.0  # [rad] last command returned, for a non-finite u_{-1}
         self._rate_step = vehicle.max_steer_rate * self.dt  # [rad] |Du| bound per tick
+        # [rad] what k + 1 ticks at the rate limit take off |delta|, k = 0..N_c-1
+        self._rate_ramp = self._rate_step * np.arange(1, params.control_horizon + 1)
 
         npred, nc = params.horizon, params.control_horizon
         self.n_pred, self.n_ctrl = npred, nc
@@ -140,10 +148,9 @@ class LateralMpc:
         self._P_at = csc_entries(self._qp.P_pattern)
         self._A_at = csc_entries(self._qp.A_pattern)
 
-        # ---- the constant part of b: delta and Du boxes (delta's shifted by u_{-1})
+        # ---- the constant part of b: the Du boxes (the delta boxes are set every tick)
         self._b = np.zeros(A.shape[0])
         o = 2 * n_out
-        self._b[o : o + 2 * nc] = vehicle.max_steer
         self._b[o + 2 * nc : o + 4 * nc] = self._rate_step  # last row: -eps <= 0
 
     # ------------------------------------------------------------------ public API
@@ -162,13 +169,17 @@ class LateralMpc:
             and np.isfinite(y_ref).all()
             and np.isfinite(psi_ref).all()
         )
-        if not finite:
-            return self._fallback(problem.steer, "NonFinite", 0.0)
+        if not finite or math.isnan(problem.steer_limit):
+            return self._fallback(problem.steer, "NonFinite", 0.0, problem.steer_limit)
         prev = min(max(problem.steer, -self.vehicle.max_steer), self.vehicle.max_steer)
+        # |delta_k| <= the tick's bound, or |u_{-1}| less k+1 rate steps if u_{-1} lies
+        # beyond it (the bound fell with a rising speed): the box rows stay feasible.
+        limit = self._limit(problem.steer_limit)
+        bounds = np.maximum(limit, abs(prev) - self._rate_ramp)
 
         Ad, Bd = bicycle.euler_matrices(self.vehicle, problem.speed, self.dt, self.params)
         ref = np.column_stack([psi_ref, y_ref]).ravel()
-        P_data, A_data, q, b = self._fill(Ad, Bd, x0, prev, ref)
+        P_data, A_data, q, b = self._fill(Ad, Bd, x0, prev, ref, bounds)
         res = self._qp.solve(q, b, P_data=P_data, A_data=A_data)
         if not res.ok and res.status != "NonFinite":
             retry = self._default_solver(P_data, A_data).solve(q, b)
@@ -177,11 +188,13 @@ class LateralMpc:
                 res.iterations + retry.iterations,
             )  # fmt: skip
         if not res.ok:
-            return self._fallback(problem.steer, res.status, res.solve_time, res.iterations)
+            return self._fallback(
+                problem.steer, res.status, res.solve_time, problem.steer_limit, res.iterations
+            )
 
         cmd = prev + float(res.x[0])  # delta_0 = delta_{-1} + Du_0
         cmd = min(max(cmd, prev - self._rate_step), prev + self._rate_step)
-        cmd = min(max(cmd, -self.vehicle.max_steer), self.vehicle.max_steer)
+        cmd = min(max(cmd, -bounds[0]), bounds[0])
         self._last_steer = cmd
         return LateralCommand(cmd, res.status, res.solve_time, res.iterations, True)
 
@@ -200,11 +213,22 @@ class LateralMpc:
 
     # ---------------------------------------------------------------- internals
 
+    def _limit(self, steer_limit: float) -> float:
+        """[rad] the |delta| bound of a tick: the requested one within the actuator's."""
+        return min(max(steer_limit, 0.0), self.vehicle.max_steer)
+
     def _fill(
-        self, Ad: np.ndarray, Bd: np.ndarray, x0: np.ndarray, prev: float, ref: np.ndarray
+        self,
+        Ad: np.ndarray,
+        Bd: np.ndarray,
+        x0: np.ndarray,
+        prev: float,
+        ref: np.ndarray,
+        bounds: np.ndarray | float | None = None,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """New (P data, A data, q, b) for the linearisation (Ad, Bd), state x0, the
-        previous command and the interleaved reference ``ref``."""
+        previous command, the interleaved reference ``ref`` and the |delta_k| bounds
+        (k = 0..N_c-1; the actuator's ``max_steer`` if None)."""
         nc, n_out = self.n_ctrl, self._n_out
         theta, c = self.predict(Ad, Bd, x0, prev)
         weighted = theta.T * self._weights  # Theta' W
@@ -221,8 +245,10 @@ class LateralMpc:
         b[:n_out] = ref + self._tol - c
         b[n_out : 2 * n_out] = self._tol - ref + c
         o = 2 * n_out
-        b[o : o + nc] -= prev  # prev + lower Du <= delta_max
-        b[o + nc : o + 2 * nc] += prev  # -(prev + lower Du) <= delta_max
+        if bounds is None:
+            bounds = self.vehicle.max_steer
+        b[o : o + nc] = bounds - prev  # prev + lower Du <= delta_max,k
+        b[o + nc : o + 2 * nc] = bounds + prev  # -(prev + lower Du) <= delta_max,k
         return H[self._P_at], A[self._A_at], q, b
 
     def _default_solver(self, P_data: np.ndarray, A_data: np.ndarray) -> PersistentQp:
@@ -234,11 +260,17 @@ class LateralMpc:
         return PersistentQp(P, A)
 
     def _fallback(
-        self, previous: float, status: str, solve_time: float, iterations: int = 0
+        self,
+        previous: float,
+        status: str,
+        solve_time: float,
+        steer_limit: float = math.inf,
+        iterations: int = 0,
     ) -> LateralCommand:
         """Hold the previous command (clipped to the limits); count the failure."""
         self.failures += 1
         held = previous if math.isfinite(previous) else self._last_steer
-        held = min(max(held, -self.vehicle.max_steer), self.vehicle.max_steer)
+        limit = self.vehicle.max_steer if math.isnan(steer_limit) else self._limit(steer_limit)
+        held = min(max(held, -limit), limit)
         self._last_steer = held
         return LateralCommand(held, status, solve_time, iterations, False)

@@ -5,6 +5,20 @@ in a frame aligned with the planned path at the ego: origin at the ego's centre 
 gravity, x along the path's heading there. That frame is valid at any global
 heading, on any curve.
 
+Recovery from a large error (issue 12; tests/test_tracker_recovery.py). Two things keep
+the linear MPC in the regime it was tuned for:
+
+- Steering bounded by friction: |delta| <= ``bicycle.friction_steer_limit`` at the
+  current speed for ``mpc.steer_friction_share`` of mu g (the actuator's ``max_steer``
+  still bounds it). Without it the MPC, whose linear tyres have no friction limit, asks
+  for 0.5 rad at 30 m/s from a 2 m / 0.3 rad error and spins the car.
+- A saturated lateral error: the MPC sees the path's offset e as E tanh(e / E),
+  E = ``mpc.approach_lateral_error``: within 3 % of e up to 0.3 E, never more than E.
+  From further off the ego closes in at the bounded heading with which the MPC closes
+  ~E, and straightens out smoothly as the seen error starts to fall, instead of diving
+  at the steering bound and overshooting; nor does a current error beyond the soft
+  bound ``max_lateral_error`` put the slack in charge.
+
 Fallback (a failed or non-finite MPC solve, or a non-finite speed command): the MPC
 holds the previous steering command within its limits, and the longitudinal command
 brakes at ``fallback.brake_decel``; the tick is counted in ``failures``.
@@ -17,7 +31,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_apf.config import SimConfig
+from sumo_apf.config import GRAVITY, SimConfig
+from sumo_apf.control.bicycle import friction_steer_limit
 from sumo_apf.control.longitudinal import LongitudinalCommand, PreviewPi
 from sumo_apf.control.mpc import LateralCommand, LateralMpc, LateralProblem
 from sumo_apf.geometry.refline import ReferenceLine
@@ -70,6 +85,8 @@ class Tracker:
         self._steps = np.arange(1, cfg.mpc.horizon + 1) * dt
         self._steer_cmd = 0.0
         self.failures = 0
+        # [m/s^2] the steady lateral acceleration the steering bound allows
+        self._lateral_accel_limit = cfg.mpc.steer_friction_share * cfg.vehicle.friction * GRAVITY
 
     def step(self, state: PlantState, s: float, d: float, ref: ReferenceTrajectory) -> TrackingStep:
         """One controller tick for the ego at Frenet (s, d) with plant state ``state``."""
@@ -82,15 +99,21 @@ class Tracker:
         c, sn = math.cos(theta), math.sin(theta)
         dx, dy = ax - state.x, ay - state.y
         heading_error = _wrap(state.yaw - theta)
+        # The path's offset from the ego in the local frame, as the MPC sees it:
+        # E tanh(offset / E), the offset itself when small, below E when large.
+        offset = -sn * (ref_x - state.x) + c * (ref_y - state.y)
+        bound = self.cfg.mpc.approach_lateral_error
+        seen = bound * math.tanh(offset / bound)
         problem = LateralProblem(
             speed=state.vx,
             vy=state.vy,
             yaw_rate=state.yaw_rate,
             heading=heading_error,
-            lateral=0.0,
+            lateral=offset - seen,
             steer=self._steer_cmd,
             y_ref=-sn * dx + c * dy,
             psi_ref=wrap_angle(ayaw - theta),
+            steer_limit=friction_steer_limit(self.cfg.vehicle, state.vx, self._lateral_accel_limit),
         )
         lateral = self.mpc.step(problem)
         self._steer_cmd = lateral.steer
