@@ -185,6 +185,7 @@ def smooth(
     lo = np.full(n, min(raw.d.min(), d_end)) + np.where(early, min(start_slope, 0.0) * ell, 0)
     hi = np.full(n, max(raw.d.max(), d_end)) + np.where(early, max(start_slope, 0.0) * ell, 0)
     keep_clear(s, raw, field.obstacles, vehicle, p, lo, hi)
+    keep_on_road(s, field, vehicle, np.where(early, d0, np.nan), lo, hi)
     kappa = min(
         p.lateral_accel_share * vehicle.friction * GRAVITY / v**2,  # eq 16 with a margin
         math.tan(vehicle.max_steer) / vehicle.wheelbase,  # the car's tightest turn
@@ -214,6 +215,22 @@ def keep_clear(s, raw: Descent, obstacles, vehicle: VehicleParams, p: ApfParams,
             lo[near] = np.maximum(lo[near], o.d + gap)
         else:
             hi[near] = np.minimum(hi[near], o.d - gap)
+
+
+def keep_on_road(s, field: HazardField, vehicle: VehicleParams, start: np.ndarray,
+                 lo: np.ndarray, hi: np.ndarray) -> None:  # fmt: skip
+    """Tighten ``lo``/``hi`` in place so that the footprint stays on the road: a jerk-
+    penalised fit of a quick change rings, and without this bound a low-speed change out
+    of an ending lane swung back past the lane's end. ``start``: the ego's d near its
+    start (NaN beyond); an ego that starts off the road is not excluded there."""
+    half = 0.5 * vehicle.width
+    b_lo = field.layout.right_edge(s) + half
+    b_hi = field.layout.left_edge(s) - half
+    if not b_lo[0] <= start[0] <= b_hi[0]:
+        b_lo, b_hi = np.fmin(b_lo, start), np.fmax(b_hi, start)
+    new_lo, new_hi = np.maximum(lo, b_lo), np.minimum(hi, b_hi)
+    ok = new_lo <= new_hi
+    lo[ok], hi[ok] = new_lo[ok], new_hi[ok]
 
 
 def plan_path(
