@@ -22,6 +22,10 @@ import numpy as np
 from sumo_apf.errors import GeometryError
 
 
+_BEFORE_END = 0.5  # [m] a lane's end is looked at this far before it
+_MAX_CHAINED_ENDS = 8  # [-] lane ends followed in one changes_needed (a route has few)
+
+
 @dataclass(frozen=True)
 class LaneSection:
     s_start: float  # [m] where this section begins on the reference line
@@ -155,14 +159,26 @@ class LaneLayout:
         end = self._ends[i, np.clip(lane, 0, self.max_lanes - 1)]
         return np.where(present, end, np.asarray(s, float))
 
-    def changes_needed(self, s: np.ndarray | float, lane: int) -> int:
-        """[-] signed lane changes from ``lane`` at one s to the nearest lane that can be
-        followed furthest along the route (+ to the left); SUMO's bestLaneOffset."""
-        i = int(self.section_index(s))
-        lanes = np.arange(self._lo[i], self._hi[i] + 1)
-        ends = self._ends[i, lanes]
-        best = lanes[ends >= np.max(ends) - 1.0]
-        return int(best[np.argmin(np.abs(best - lane))] - lane)
+    def changes_needed(self, s: float, lane: int) -> int:
+        """[-] signed lane changes the route still needs from ``lane`` at one s (+ to the
+        left; SUMO's bestLaneOffset): where the lane stops serving the route, the nearest
+        lane that goes on (it may have appeared since, like an exit's deceleration lane),
+        then the same from there."""
+        total = 0
+        for _ in range(_MAX_CHAINED_ENDS):
+            end = float(self.route_end(s, lane))
+            if not math.isfinite(end):
+                break
+            before = max(end - _BEFORE_END, s)
+            i = int(self.section_index(before))
+            lanes = np.arange(self._lo[i], self._hi[i] + 1)
+            onward = lanes[self._ends[i, lanes] > end + _BEFORE_END]
+            if not onward.size:
+                break  # every lane ends here: the route cannot be followed further
+            nxt = int(onward[np.argmin(np.abs(onward - lane))])
+            total += nxt - lane
+            s, lane = before, nxt
+        return total
 
     def right_edge(self, s: np.ndarray | float) -> np.ndarray:
         """[m] d of the road's right edge."""

@@ -171,7 +171,8 @@ class ApfPlanner:
                 continue
             if (urgent or is_wall(to.id)) and step * needed <= 0:
                 continue  # the route needs the other side: never away from it
-            if float(self.layout.route_end(ego.s, lane)) < reach + change_length(
+            closer = abs(self.layout.changes_needed(ego.s, lane)) < abs(needed)
+            if not closer and float(self.layout.route_end(ego.s, lane)) < reach + change_length(
                 ego.speed, self.cfg.road
             ):
                 continue  # a lane that ends before a change out of it could finish

@@ -163,30 +163,42 @@ def _reach(edges: list[list]) -> list[dict[int, float]]:
     return reach
 
 
+def _straight(edges, index, i: int, r: int) -> list[int]:
+    """Ranks in edge i+1 that lane r of edge i leads to without changing lane index."""
+    nxt = edges[i + 1]
+    ranks = [nxt.index(c.getToLane()) for c in _connections(edges[i][r], nxt)]
+    return [b for b in ranks if index[i + 1][b] == index[i][r]]
+
+
 def _chain(edges, index, reach) -> list[tuple[int, int]]:
     """(lane rank at the edge's start, lane rank at its end) per edge: the lanes whose
-    centres the reference line follows."""
-    start = max(range(len(edges[0])), key=lambda r: (reach[0][r], -r))
+    centres the reference line follows. It goes straight on (same lane index) wherever
+    it can; where its lane does not go straight on it moves over within the edge
+    (``_blend``) to the lane that does and leads furthest, never through a diagonal
+    junction connection (a merge's or a diverge's sideways jump of a lane width)."""
+    cur = max(range(len(edges[0])), key=lambda r: (reach[0][r], -r))
     out = []
-    cur = start
     for i in range(len(edges)):
         end = cur
-        if i + 1 < len(edges):
-            succ = _connections(edges[i][cur], edges[i + 1])
-            if not succ:  # this lane does not continue: move to the best one that does
-                cont = [r for r in range(len(edges[i])) if _connections(edges[i][r], edges[i + 1])]
-                if cont:
-                    end = max(cont, key=lambda r: (reach[i][r], -abs(r - cur)))
+        last = i + 1 == len(edges)
+        if not last and not _straight(edges, index, i, cur):
+            ok = [r for r in range(len(edges[i])) if _straight(edges, index, i, r)]
+            if not ok:  # no lane goes straight on: any that continues
+                ok = [r for r in range(len(edges[i])) if _connections(edges[i][r], edges[i + 1])]
+            if ok:
+                end = max(ok, key=lambda r: (reach[i][r], -abs(r - cur)))
         out.append((cur, end))
-        if i + 1 < len(edges):
-            succ = _connections(edges[i][end], edges[i + 1])
-            ranks = [edges[i + 1].index(c.getToLane()) for c in succ]
-            here = index[i][end]
-            cur = (
-                max(ranks, key=lambda r: (reach[i + 1][r], -abs(index[i + 1][r] - here)))
-                if ranks
-                else min(range(len(edges[i + 1])), key=lambda r: abs(index[i + 1][r] - here))
-            )
+        if last:
+            break
+        here = index[i][end]
+        ranks = _straight(edges, index, i, end) or [
+            edges[i + 1].index(c.getToLane()) for c in _connections(edges[i][end], edges[i + 1])
+        ]
+        cur = (
+            max(ranks, key=lambda r: (reach[i + 1][r], -abs(index[i + 1][r] - here)))
+            if ranks
+            else min(range(len(edges[i + 1])), key=lambda r: abs(index[i + 1][r] - here))
+        )
     return out
 
 
@@ -281,8 +293,7 @@ def route_geometry(net, edge_ids: list[str], vclass: str = "passenger") -> Route
             C[rows, k] = np.interp(grid[rows], s, d)
             W[rows, k] = lane.getWidth()
             V[rows, k] = lane.getSpeed()
-            if r == chain[i][0]:
-                edge_of_row[rows] = i
+            edge_of_row[rows] = i
             continues = i + 1 == len(edges) or bool(_connections(lane, edges[i + 1]))
             if not continues:  # the route leaves this lane here (an exit, a turn elsewhere)
                 stops[k].append(float(s[-1]))
