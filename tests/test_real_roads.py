@@ -128,7 +128,7 @@ def test_exit_route_needs_changes_toward_the_exit_from_any_lane():
 
 def test_projection_keeps_s_continuous_over_two_laps_of_a_ring():
     net = read_net(ROADS / "ring_two_laps/ring_two_laps.net.xml")
-    route = "in r0 r1 r2 r3 r0 r1 r2 r3 r0 out".split()
+    route = ["in", "r0", "r1", "r2", "r3", "r0", "r1", "r2", "r3", "r0", "out"]
     geo = route_geometry(net, route)
     line, lay = geo.line, geo.layout
     # drive lane 0's centre along the whole route, 1 m a step, as the ego would
