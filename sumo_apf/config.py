@@ -228,6 +228,14 @@ class BaselineParams:
 
 
 @dataclass(frozen=True)
+class QpParams:
+    """Which solver takes the small dense QPs (lateral MPC, car-following MPC,
+    lane-change speed QP); the GDM and road smoothing QPs are always clarabel's."""
+
+    solver: str = "daqp"  # "daqp" (falls back to clarabel on any failure) or "clarabel"
+
+
+@dataclass(frozen=True)
 class TimingParams:
     """The ego's own clock; every period must be an integer multiple of the plant step."""
 
@@ -264,9 +272,26 @@ class RoadParams:
     # the end of a lane the route leaves stands this much earlier per further change needed
     lane_change_time: float = 5.0
     lane_end_margin: float = 1.0  # [m] the lane-end wall stands this far before the end (Apollo)
+    amber_decel: float = 3.0  # [m/s^2] an amber light is a stop line if this stops the ego
+    stop_line_margin: float = 1.0  # [m] a red light's wall stands this far before the line
     # [s] within speed x this x the changes needed of its end, the ego never changes away
     # from the lanes the route needs (SUMO's LC2013 urgency scale)
     urgency_time: float = 10.0
+
+
+@dataclass(frozen=True)
+class EmergencyParams:
+    """Emergency braking below the planner (``sumo_apf/control/emergency.py``; not the
+    paper's, whose planner has no such layer)."""
+
+    # [m/s^2] brake at the friction limit when stopping the closing before ``stop_gap``
+    # needs more than this: above the car-following QP's usual braking (<= 3-4 m/s^2)
+    trigger_decel: float = 4.5
+    trigger_ttc: float = 1.0  # [s] ... or when the time to collision falls below this
+    release_decel: float = 2.0  # [m/s^2] let go once the need is back below this
+    stop_gap: float = 2.0  # [m] gap left when the closing is stopped
+    lateral_margin: float = 0.3  # [m] a vehicle is in the path within half widths + this
+    stop_speed: float = 0.3  # [m/s] stopped: the planner takes over again
 
 
 @dataclass(frozen=True)
@@ -317,9 +342,11 @@ class SimConfig:
     speed: SpeedPlanParams = field(default_factory=SpeedPlanParams)
     strategy: StrategyParams = field(default_factory=StrategyParams)
     road: RoadParams = field(default_factory=RoadParams)
+    emergency: EmergencyParams = field(default_factory=EmergencyParams)
     metrics: MetricsParams = field(default_factory=MetricsParams)
     outcome: OutcomeParams = field(default_factory=OutcomeParams)
     baseline: BaselineParams = field(default_factory=BaselineParams)
+    qp: QpParams = field(default_factory=QpParams)
     timing: TimingParams = field(default_factory=TimingParams)
     ego: EgoParams = field(default_factory=EgoParams)
 
@@ -387,8 +414,9 @@ def _validate(cfg: SimConfig) -> None:
         "timing": ("plant_dt", "controller_dt", "planner_dt"),
         "plant": ("kinematic_blend_low",),
         "ego": ("perception_range", "lane_keep_preview"),
+        "emergency": ("trigger_decel", "release_decel", "stop_speed"),
         "road": ("speed_limit_factor", "max_lateral_accel", "anticipation_decel",
-                 "lane_change_time"),
+                 "lane_change_time", "amber_decel"),
         "outcome": ("off_road_lane_share", "side_slip_limit", "speed_floor"),
     }
     for section, names in positive.items():
@@ -411,6 +439,8 @@ def _validate(cfg: SimConfig) -> None:
             f"strategy.passing_sides = {cfg.strategy.passing_sides!r}: expected 'left', "
             "'right', 'left,right' or 'right,left'"
         )
+    if cfg.qp.solver not in ("daqp", "clarabel"):
+        raise ConfigError(f"qp.solver = {cfg.qp.solver!r}: expected 'daqp' or 'clarabel'")
     if cfg.vehicle.front_drive_share > 1:
         raise ConfigError(
             f"vehicle.front_drive_share = {cfg.vehicle.front_drive_share}: expected 0..1"

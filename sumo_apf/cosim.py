@@ -48,7 +48,7 @@ TRAJECTORY_COLUMNS = {
     "mpc_status": object, "mpc_ok": bool,
     "mpc_iterations": np.int64, "mpc_solve_time": float, "controller_time": float,
     "planner_time": float, "path_time": float, "speed_time": float, "speed_status": object,
-    "plan_fallback": bool,
+    "plan_fallback": bool, "emergency": bool,
 }  # fmt: skip
 TRAFFIC_COLUMNS = {
     "t": float, "id": object, "x": float, "y": float, "yaw": float, "speed": float,
@@ -99,6 +99,29 @@ def prepare_out_dir(out_dir: Path) -> None:
         (out_dir / "summary.json").unlink(missing_ok=True)
     except OSError as exc:
         raise InputError(f"{out_dir}: output folder cannot be written ({exc.strerror})") from exc
+
+
+class _SignalPasses:
+    """Traffic lights the ego's front bumper passed, with the state it passed them at."""
+
+    _NEAR = 15.0  # [m] a signal gone from the list within this of the front was passed
+
+    def __init__(self) -> None:
+        self.last: dict[str, tuple[float, str]] = {}  # id -> (distance ahead, state)
+        self.events: list[dict] = []
+
+    def update(self, t: float, front_s: float, signals: tuple) -> tuple:
+        now = {sid: (s - front_s, state) for sid, s, state in signals}
+        for sid, (ahead, state) in self.last.items():
+            if sid not in now and ahead < self._NEAR:
+                self.events.append({"t": t, "signal": sid, "state": state})
+        self.last = now
+        return signals
+
+    def summary(self) -> dict:
+        red = [e for e in self.events if e["state"] in "rRu"]
+        return {"signals_passed": len(self.events), "red_lights_passed": len(red),
+                "red_light_events": red}  # fmt: skip
 
 
 class _CollisionTracker:
@@ -181,12 +204,16 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
         clock = time.perf_counter
         stage = dict.fromkeys(_LOOP_STAGES, 0.0)  # [s] wall-clock sums of the loop's stages
         ticks = 0
-        traffic = bridge.neighbours(line, layout, corridor, frenet(pose.x, pose.y)[0])
+        s_now = frenet(pose.x, pose.y)[0]
+        traffic = bridge.neighbours(line, layout, corridor, s_now)
         _log_traffic(traffic_log, t0, traffic)  # what the first ticks see, for the metrics
+        front = cfg.vehicle.cg_to_front
+        signals = bridge.next_signals(s_now + front, cfg.ego.perception_range)
+        passed = _SignalPasses()
         try:
             while True:
                 c0 = clock()
-                ego.advance(traffic.on_corridor())
+                ego.advance(traffic.on_corridor(), signals)
                 c1 = clock()
                 ego.write_back(bridge)
                 scripts.apply(api, api.simulation.getTime() + sumo_cfg.step_length)
@@ -210,6 +237,9 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 perceived = traffic.ids
                 s_now, d_now = frenet(pose.x, pose.y)
                 traffic = bridge.neighbours(line, layout, corridor, s_now)
+                signals = passed.update(
+                    t, s_now + front, bridge.next_signals(s_now + front, cfg.ego.perception_range)
+                )
                 c5 = clock()
                 _log_traffic(traffic_log, t, traffic)
                 c6 = clock()
@@ -254,6 +284,10 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 time.perf_counter() - wall_start, ego.lane_changes,
             )  # fmt: skip
             summary["timing"] = _timing(stage, ego.timing, ticks, trajectory)
+            summary.update(passed.summary())
+            brake = getattr(ego, "emergency", None)
+            summary["emergency_brakings"] = brake.activations if brake is not None else 0
+            summary["emergency_events"] = brake.events if brake is not None else []
             if outcome.event is not None:
                 summary["failure"] = outcome.figures()
             _write_outputs(request.out_dir, trajectory, traffic_log, summary, cfg)

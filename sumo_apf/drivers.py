@@ -12,15 +12,17 @@ with the controller columns NaN.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 
 from sumo_apf.config import SimConfig
+from sumo_apf.control.emergency import EmergencyBrake
 from sumo_apf.control.tracker import Tracker
 from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import EgoObservation, Neighbours
-from sumo_apf.planning.road_hazards import lane_end_walls
+from sumo_apf.planning.road_hazards import SignalPolicy, lane_end_walls
 from sumo_apf.recorder import ColumnLog
 from sumo_apf.sumo.bridge import EgoPose, SumoBridge
 from sumo_apf.vehicle import EgoPlant
@@ -87,6 +89,10 @@ class PlannedEgo:
         )
         self.tick = 0
         self.ref = None
+        self.emergency = EmergencyBrake(cfg.emergency, cfg.vehicle)
+        self.signal_policy = SignalPolicy(cfg.road)
+        self._signals: tuple = ()
+        self._traffic = Neighbours.empty()
         self._unlogged_plan_time: float | None = None  # [s] of a plan not yet in the log
         self.step_result = None
         # [s] wall-clock sums per stage (summary.json "timing"; not part of the results)
@@ -111,13 +117,15 @@ class PlannedEgo:
         """Completed changes as the planner counts them; None if it does not."""
         return getattr(self.planner, "lane_changes", None)
 
-    def advance(self, traffic: Neighbours) -> None:
+    def advance(self, traffic: Neighbours, signals: tuple = ()) -> None:
         """One SUMO step of plant steps; plan and track at their periods.
 
         ``traffic``: the vehicles on the ego's corridor as SUMO's last step left them;
         with SUMO steps longer than the planner's period each plan sees them moved on at
-        constant speed to its own time.
+        constant speed to its own time. ``signals``: the traffic lights ahead, as
+        ``SumoBridge.next_signals`` gives them.
         """
+        self._signals = signals
         p, dt = self.periods, self.cfg.timing.plant_dt
         clock = time.perf_counter
         plant_time = 0.0
@@ -125,7 +133,8 @@ class PlannedEgo:
             # The two periods need not divide each other (50 and 20 ms): each runs on its
             # own ticks; the controller uses the newest plan.
             if self.tick % p["planner"] == 0:
-                self._plan(traffic.extrapolated(k * dt))
+                self._traffic = traffic.extrapolated(k * dt)
+                self._plan(self._traffic)
             if self.tick % p["controller"] == 0:
                 self._control()
             t0 = clock()
@@ -144,6 +153,13 @@ class PlannedEgo:
         obs = EgoObservation(t, st.x, st.y, st.yaw, st.speed, st.ax, s, d, lane, st.yaw_rate)
         traffic = lane_end_walls(self.line, self.layout, s, st.speed, traffic, self.cfg.road,
                                  self.cfg.ego.perception_range)  # fmt: skip
+        # Emergency braking sees the lane ends too, not the stop lines: a light that turns
+        # red after the ego decided to pass at amber is no emergency.
+        self._traffic = traffic
+        front = s + self.cfg.vehicle.cg_to_front
+        traffic = self.signal_policy.walls(
+            self.line, self.layout, front, st.speed, self._signals, traffic
+        )
         t_plan = time.perf_counter()
         self.ref = self.planner.plan(obs, traffic)
         self._unlogged_plan_time = time.perf_counter() - t_plan
@@ -163,7 +179,13 @@ class PlannedEgo:
         self._unlogged_plan_time = None
         ref = self.ref
         t_ctrl = time.perf_counter()
-        step = self.step_result = self.tracker.step(st, s, d, ref)
+        step = self.tracker.step(st, s, d, ref)
+        emergency = self.emergency.update(t, s, d, st.vx, self._traffic)
+        if emergency:  # friction-limited braking; the MPC keeps steering
+            step = dataclasses.replace(
+                step, command=dataclasses.replace(step.command, force=-self.emergency.brake_force)
+            )
+        self.step_result = step
         t_log = time.perf_counter()
         controller_time = t_log - t_ctrl
         timing["controller"] += controller_time
@@ -183,6 +205,7 @@ class PlannedEgo:
             path_time=ref.info.path_time if planned_now else 0.0,
             speed_time=ref.info.speed_time if planned_now else 0.0,
             speed_status=ref.info.speed_status, plan_fallback=ref.info.fallback,
+            emergency=emergency,
         )  # fmt: skip
         timing["logging"] += time.perf_counter() - t_log
 
@@ -229,7 +252,7 @@ class SumoEgo:
         bridge.api.vehicle.setMaxSpeed(bridge.ego_id, cfg.ego.desired_speed)
         self.observe(bridge, t0)
 
-    def advance(self, traffic: Neighbours) -> None:
+    def advance(self, traffic: Neighbours, signals: tuple = ()) -> None:
         """SUMO drives."""
 
     def write_back(self, bridge: SumoBridge) -> None:
@@ -253,5 +276,5 @@ class SumoEgo:
             lane_offset=d - self.layout.centre_at(s, lane), mode="sumo", target_id="",
             plan_target_lane=-1,
             mpc_status="", mpc_ok=True, mpc_iterations=0, speed_status="",
-            plan_fallback=False, **_NAN_CONTROL,
+            plan_fallback=False, emergency=False, **_NAN_CONTROL,
         )  # fmt: skip

@@ -1,4 +1,4 @@
-"""What the road itself asks the ego to avoid, as the paper's obstacles.
+"""What the road itself asks the ego to avoid or stop for, as the paper's obstacles.
 
 A lane the route cannot follow further (it ends, or the route leaves it for an exit or a
 turn) ends in a *wall*: a virtual stopped vehicle across that lane (Apollo's stop wall),
@@ -7,6 +7,11 @@ that lane, one change length (speed x ``lane_change_time``) earlier per further 
 In the paper's terms it is a target obstacle like a stopped car: the Fig. 5 strategy
 leaves the lane with its own lane-change path and speed QP, no lane whose wall is near is
 ever a target, and an ego that finds no gap follows the wall and stops before the end.
+
+A red light on the route ahead is a stop line: walls across every lane at the line, so
+the ego follows them to a stop and drives on when they go at green. An amber light is
+a stop line only when the ego can stop before it within ``amber_decel``; otherwise it
+drives on (the dilemma zone), and that decision holds until it has passed the signal.
 """
 
 from __future__ import annotations
@@ -21,11 +26,19 @@ from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import Neighbours
 
 WALL_PREFIX = "lane-end:"
+SIGNAL_PREFIX = "signal:"
+_RED = frozenset("rRu")  # SUMO link states that mean stop (u: red-amber)
+_AMBER = frozenset("yY")
 _WALL_LENGTH = 0.1  # [m] along s: a line across the lane
 
 
 def is_wall(vehicle_id: str) -> bool:
-    return vehicle_id.startswith(WALL_PREFIX)
+    """A virtual obstacle of the road (a lane end or a stop line), not a vehicle."""
+    return vehicle_id.startswith((WALL_PREFIX, SIGNAL_PREFIX))
+
+
+def is_signal(vehicle_id: str) -> bool:
+    return vehicle_id.startswith(SIGNAL_PREFIX)
 
 
 def change_length(speed: float, params: RoadParams) -> float:
@@ -57,13 +70,57 @@ def lane_end_walls(
             continue
         s = wall + 0.5 * _WALL_LENGTH
         rows.append((lane, s, float(layout.centre(wall, lane)), float(layout.width(wall, lane))))
+    return traffic.joined(_walls(line, [f"{WALL_PREFIX}{r[0]}" for r in rows], rows))
+
+
+def _walls(line: ReferenceLine, ids: list[str], rows: list[tuple]) -> Neighbours:
+    """Stopped virtual obstacles from (lane, s, d, width) rows."""
     if not rows:
-        return traffic
+        return Neighbours.empty()
     lane, s, d, w = (np.array(c) for c in zip(*rows, strict=True))
     x, y = line.to_cartesian(s, d)
     n = len(rows)
-    walls = Neighbours(
-        tuple(f"{WALL_PREFIX}{k}" for k in lane), x, y, line.heading(s), np.zeros(n),
-        np.zeros(n), np.full(n, _WALL_LENGTH), w, s, d, lane.astype(int),
+    return Neighbours(
+        tuple(ids), x, y, line.heading(s), np.zeros(n), np.zeros(n),
+        np.full(n, _WALL_LENGTH), w, s, d, lane.astype(int),
     )  # fmt: skip
-    return traffic.joined(walls)
+
+
+class SignalPolicy:
+    """Which signals ahead are stop lines, with the amber decision held per signal."""
+
+    def __init__(self, params: RoadParams) -> None:
+        self.params = params
+        self._going: set[str] = set()  # signals the ego decided to pass at amber
+
+    def walls(
+        self,
+        line: ReferenceLine,
+        layout: LaneLayout,
+        ego_front_s: float,
+        speed: float,
+        signals: tuple[tuple[str, float, str], ...],
+        traffic: Neighbours,
+    ) -> Neighbours:
+        """``traffic`` with walls at the stop lines of ``signals``: (id, s [m] of the stop
+        line, SUMO link state) each, ordered along the route."""
+        ahead = {sid for sid, _, _ in signals}
+        self._going &= ahead  # passed signals are forgotten
+        rows, ids = [], []
+        for sid, s_stop, state in signals:
+            if sid in self._going:
+                continue
+            if state in _AMBER:
+                room = s_stop - ego_front_s - self.params.stop_line_margin
+                if room <= 0.0 or speed**2 / (2.0 * room) > self.params.amber_decel:
+                    self._going.add(sid)  # cannot stop comfortably: drive on
+                    continue
+            elif state not in _RED:
+                continue
+            wall = s_stop - self.params.stop_line_margin
+            lanes = range(int(layout.lowest_lane(wall)), int(layout.highest_lane(wall)) + 1)
+            for k in lanes:
+                rows.append((k, wall + 0.5 * _WALL_LENGTH, float(layout.centre(wall, k)),
+                             float(layout.width(wall, k))))  # fmt: skip
+                ids.append(f"{SIGNAL_PREFIX}{sid}:{k}")
+        return traffic.joined(_walls(line, ids, rows))

@@ -151,6 +151,16 @@ class SumoBridge:
             self.ego_id, self._context_domain, self.perception_range, list(self._vars)
         )
 
+    def next_signals(self, front_s: float, reach: float) -> tuple[tuple[str, float, str], ...]:
+        """(id, s [m] of the stop line, SUMO link state) of the traffic lights on the ego's
+        route within ``reach`` [m] of its front bumper (at ``front_s`` [m] along s)."""
+        out = []
+        for tls, index, distance, state in self.api.vehicle.getNextTLS(self.ego_id):
+            if distance > reach:
+                break
+            out.append((f"{tls}:{index}", front_s + float(distance), str(state)))
+        return tuple(out)
+
     def ego_vtype(self) -> SumoVType:
         veh = self.api.vehicle
         return SumoVType(

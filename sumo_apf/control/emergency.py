@@ -1,0 +1,70 @@
+"""Emergency braking below the planner (an AEB layer; not in the paper).
+
+Every tracker tick, the nearest vehicle ahead whose footprint overlaps the ego's path
+(its centre within the two half widths plus a margin of the ego's d) is checked: the
+deceleration that stops the closing before the gap falls to ``stop_gap``,
+
+    a_req = (v - v_o)^2 / (2 (gap - stop_gap))    (closing, v > v_o),
+
+and the time to collision gap / (v - v_o). When a_req exceeds what the planner brakes
+comfortably (``trigger_decel``) or the TTC falls below ``trigger_ttc``, the layer takes
+the longitudinal command and brakes at the friction limit; it lets go when a_req is back
+below ``release_decel`` and the TTC above the trigger, or the ego has stopped. The
+planner's speed QPs brake up to 3-5 m/s^2; a stopped car appearing close at speed needs
+more, and without this layer the ego eased off at ~3 m/s^2 and hit it.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sumo_apf.config import GRAVITY, EmergencyParams, VehicleParams
+from sumo_apf.perception import Neighbours
+
+
+class EmergencyBrake:
+    def __init__(self, params: EmergencyParams, vehicle: VehicleParams) -> None:
+        self.params = params
+        self.vehicle = vehicle
+        # [N] the friction limit of the whole car, within the brakes' own limit
+        self.brake_force = min(vehicle.max_brake_force, vehicle.friction * GRAVITY * vehicle.mass)
+        self.active = False
+        self.activations = 0  # [-] times the layer took over
+        self.events: list[dict] = []
+
+    def required_decel(
+        self, s: float, d: float, speed: float, traffic: Neighbours
+    ) -> tuple[float, float, str]:
+        """(a_req [m/s^2], TTC [s], id) of the most demanding vehicle ahead in the ego's path;
+        (0, inf, "") when nothing ahead is closing."""
+        if not len(traffic):
+            return 0.0, math.inf, ""
+        v = self.vehicle
+        p = self.params
+        in_path = np.abs(traffic.d - d) < 0.5 * (traffic.width + v.width) + p.lateral_margin
+        gap = traffic.s - 0.5 * traffic.length - (s + v.cg_to_front)
+        closing = speed - traffic.speed
+        sel = in_path & (gap > -0.5 * v.length) & (closing > 0.0)
+        if not np.any(sel):
+            return 0.0, math.inf, ""
+        room = np.maximum(gap[sel] - p.stop_gap, 0.01)
+        a_req = closing[sel] ** 2 / (2.0 * room)
+        ttc = np.maximum(gap[sel], 0.0) / closing[sel]
+        k = int(np.argmax(a_req))
+        return float(a_req[k]), float(np.min(ttc)), traffic.ids[int(np.flatnonzero(sel)[k])]
+
+    def update(self, t: float, s: float, d: float, speed: float, traffic: Neighbours) -> bool:
+        """Whether the layer brakes this tick (and the activation bookkeeping)."""
+        p = self.params
+        a_req, ttc, who = self.required_decel(s, d, speed, traffic)
+        if not self.active:
+            if a_req > p.trigger_decel or ttc < p.trigger_ttc:
+                self.active = True
+                self.activations += 1
+                self.events.append({"t": t, "s": s, "speed_mps": speed, "other": who,
+                                    "required_decel_mps2": a_req, "ttc_s": ttc})  # fmt: skip
+        elif speed < p.stop_speed or (a_req < p.release_decel and ttc > p.trigger_ttc):
+            self.active = False
+        return self.active

@@ -1,0 +1,132 @@
+"""Lane ends and stop lines as virtual obstacles; emergency braking below the planner."""
+
+import math
+
+import numpy as np
+import pytest
+
+from sumo_apf.config import GRAVITY, EmergencyParams, RoadParams, VehicleParams, default_config
+from sumo_apf.control.emergency import EmergencyBrake
+from sumo_apf.geometry.lanes import LaneLayout, LaneSection
+from sumo_apf.geometry.refline import ReferenceLine
+from sumo_apf.perception import Neighbours
+from sumo_apf.planning.road_hazards import (
+    SignalPolicy,
+    change_length,
+    is_wall,
+    lane_end_walls,
+)
+from sumo_apf.vehicle import ActuatorCommand, EgoPlant
+
+LINE = ReferenceLine(np.column_stack([np.linspace(0, 1000, 101), np.zeros(101)]))
+INF = math.inf
+
+
+def _layout(ends_lane0: float, ends_lane1: float = INF) -> LaneLayout:
+    """Three lanes 3.5 m wide; lanes 0 and 1 stop serving the route at the given s."""
+    return LaneLayout([LaneSection(0.0, (3.5, 3.5, 3.5), route_ends=(ends_lane0, ends_lane1, INF))])
+
+
+def _car(s: float, d: float, speed: float) -> Neighbours:
+    a = np.array
+    return Neighbours(("car",), a([s]), a([d]), a([0.0]), a([speed]), a([0.0]), a([4.5]),
+                      a([1.8]), a([s]), a([d]), a([0]))  # fmt: skip
+
+
+def test_a_lane_that_ends_gets_a_wall_before_its_end():
+    params = RoadParams()
+    walls = lane_end_walls(LINE, _layout(300.0), 200.0, 20.0, Neighbours.empty(), params, 150.0)
+    assert walls.ids == ("lane-end:0",)
+    assert walls.s[0] == pytest.approx(300.0 - params.lane_end_margin, abs=0.1)
+    assert walls.speed[0] == 0.0 and walls.d[0] == pytest.approx(0.0)
+    # out of reach: no wall yet
+    far = lane_end_walls(LINE, _layout(600.0), 200.0, 20.0, Neighbours.empty(), params, 150.0)
+    assert len(far) == 0
+
+
+def test_two_changes_needed_put_the_wall_one_change_length_earlier():
+    params = RoadParams()
+    layout = _layout(500.0, 500.0)  # lanes 0 and 1 both end: from lane 0, two changes left
+    walls = lane_end_walls(LINE, layout, 400.0, 25.0, Neighbours.empty(), params, 150.0)
+    by_id = dict(zip(walls.ids, walls.s, strict=True))
+    assert layout.changes_needed(400.0, 0) == 2 and layout.changes_needed(400.0, 1) == 1
+    assert by_id["lane-end:1"] == pytest.approx(500.0 - params.lane_end_margin, abs=0.1)
+    assert by_id["lane-end:0"] == pytest.approx(
+        500.0 - params.lane_end_margin - change_length(25.0, params), abs=0.1
+    )
+
+
+def test_red_is_a_stop_line_across_every_lane_and_green_is_not():
+    policy = SignalPolicy(RoadParams())
+    layout = _layout(INF)
+    red = policy.walls(LINE, layout, 100.0, 15.0, (("tls:0", 180.0, "r"),), Neighbours.empty())
+    assert sorted(red.lane.tolist()) == [0, 1, 2] and all(is_wall(i) for i in red.ids)
+    np.testing.assert_allclose(red.s, 180.0 - RoadParams().stop_line_margin, atol=0.1)
+    green = policy.walls(LINE, layout, 100.0, 15.0, (("tls:0", 180.0, "G"),), Neighbours.empty())
+    assert len(green) == 0
+
+
+def test_amber_stops_only_when_comfortable_and_the_decision_holds():
+    params = RoadParams()
+    layout = _layout(INF)
+    speed = 15.0
+    comfortable = speed**2 / (2 * params.amber_decel)  # [m] 37.5
+    far = SignalPolicy(params).walls(
+        LINE, layout, 100.0, speed, (("t:0", 100.0 + comfortable + 10.0, "y"),),
+        Neighbours.empty(),
+    )  # fmt: skip
+    assert len(far) == 3
+    policy = SignalPolicy(params)
+    near = (("t:0", 100.0 + 0.5 * comfortable, "y"),)
+    assert len(policy.walls(LINE, layout, 100.0, speed, near, Neighbours.empty())) == 0
+    # it turns red while the ego is committed: drive on
+    red = (("t:0", 100.0 + 0.5 * comfortable - 5.0, "r"),)
+    assert len(policy.walls(LINE, layout, 105.0, speed, red, Neighbours.empty())) == 0
+    # once passed (gone from the list) the next red at that signal is a stop line again
+    policy.walls(LINE, layout, 150.0, speed, (), Neighbours.empty())
+    again = policy.walls(LINE, layout, 300.0, speed, (("t:0", 400.0, "r"),), Neighbours.empty())
+    assert len(again) == 3
+
+
+def test_emergency_layer_triggers_on_a_stopped_car_close_ahead_only():
+    vehicle = VehicleParams()
+    brake = EmergencyBrake(EmergencyParams(), vehicle)
+    # the off-ramp case: a stopped car 8.8 m ahead of the bumper at 9 m/s needs ~6 m/s^2
+    ego_s = 100.0
+    car_s = ego_s + vehicle.cg_to_front + 8.8 + 2.25
+    a_req, ttc, who = brake.required_decel(ego_s, 0.0, 9.0, _car(car_s, 0.0, 0.0))
+    assert who == "car" and a_req == pytest.approx(81 / (2 * (8.8 - 2.0)), rel=1e-6)
+    assert brake.update(0.0, ego_s, 0.0, 9.0, _car(car_s, 0.0, 0.0))
+    # the same car in the next lane, or far ahead, or faster: no emergency
+    quiet = EmergencyBrake(EmergencyParams(), vehicle)
+    assert not quiet.update(0.0, ego_s, 0.0, 9.0, _car(car_s, 3.5, 0.0))
+    assert not quiet.update(0.0, ego_s, 0.0, 9.0, _car(car_s + 60.0, 0.0, 0.0))
+    assert not quiet.update(0.0, ego_s, 0.0, 9.0, _car(car_s, 0.0, 12.0))
+    assert quiet.activations == 0
+
+
+def test_friction_limited_braking_stops_the_plant_before_the_stopped_car():
+    """Closed loop on the nonlinear plant: at 9 m/s, 8.8 m from a stopped car, the layer's
+    brake force stops the ego short of it (v^2 / 2 mu g = 4.6 m plus the actuator lag)."""
+    cfg = default_config()
+    v = cfg.vehicle
+    brake = EmergencyBrake(cfg.emergency, v)
+    gap0 = 8.8
+    car_s = v.cg_to_front + gap0 + 2.25
+    car = _car(car_s, 0.0, 0.0)
+    plant = EgoPlant(v, cfg.plant, EgoPlant.initial_state(v, 0.0, 0.0, 0.0, 9.0))
+    dt = cfg.timing.plant_dt
+    for k in range(500):
+        st = plant.state
+        if k % 2 == 0:
+            active = brake.update(k * dt, st.x, 0.0, st.vx, car)
+        force = -brake.brake_force if active else 0.0
+        plant.step(ActuatorCommand(steer=0.0, force=force), dt)
+        if plant.state.vx < 0.05:
+            break
+    gap = car_s - 2.25 - (plant.state.x + v.cg_to_front)
+    assert plant.state.vx < 0.05
+    assert gap > 0.5  # no contact
+    # and it took the friction limit, not the planner's comfortable 3 m/s^2
+    travelled = plant.state.x
+    assert travelled < 9.0**2 / (2 * 0.8 * v.friction * GRAVITY) + 9.0 * 0.15
