@@ -180,7 +180,7 @@ class PlannedEgo:
         ref = self.ref
         t_ctrl = time.perf_counter()
         step = self.tracker.step(st, s, d, ref)
-        emergency = self.emergency.update(t, s, d, st.vx, self._traffic)
+        emergency = self.emergency.update(t, s, d, st.vx, self._traffic, (ref.s, ref.d))
         if emergency:  # friction-limited braking; the MPC keeps steering
             step = dataclasses.replace(
                 step, command=dataclasses.replace(step.command, force=-self.emergency.brake_force)

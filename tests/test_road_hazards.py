@@ -130,3 +130,17 @@ def test_friction_limited_braking_stops_the_plant_before_the_stopped_car():
     # and it took the friction limit, not the planner's comfortable 3 m/s^2
     travelled = plant.state.x
     assert travelled < 9.0**2 / (2 * 0.8 * v.friction * GRAVITY) + 9.0 * 0.15
+
+
+def test_emergency_layer_ignores_a_car_the_planned_change_passes():
+    vehicle = VehicleParams()
+    ego_s = 100.0
+    car_s = ego_s + vehicle.cg_to_front + 30.0
+    car = _car(car_s, 0.0, 0.0)
+    staying = (np.array([90.0, 200.0]), np.array([0.0, 0.0]))
+    changing = (np.array([90.0, car_s - 20.0, 200.0]), np.array([0.0, 3.5, 3.5]))
+    # 19.4 m/s, 30 m from a stopped car: 6.8 m/s^2 needed if the ego stays in lane
+    assert EmergencyBrake(EmergencyParams(), vehicle).update(0.0, ego_s, 0.0, 19.4, car, staying)
+    assert not EmergencyBrake(EmergencyParams(), vehicle).update(
+        0.0, ego_s, 0.0, 19.4, car, changing
+    )

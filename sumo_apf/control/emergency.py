@@ -1,7 +1,8 @@
 """Emergency braking below the planner (an AEB layer; not in the paper).
 
-Every tracker tick, the nearest vehicle ahead whose footprint overlaps the ego's path
-(its centre within the two half widths plus a margin of the ego's d) is checked: the
+Every tracker tick, each vehicle ahead whose footprint overlaps the ego's path (its centre
+within the two half widths plus a margin of the d the ego's plan has where the vehicle
+is: a car the planned lane change passes is not in the way) is checked: the
 deceleration that stops the closing before the gap falls to ``stop_gap``,
 
     a_req = (v - v_o)^2 / (2 (gap - stop_gap))    (closing, v > v_o),
@@ -35,15 +36,17 @@ class EmergencyBrake:
         self.events: list[dict] = []
 
     def required_decel(
-        self, s: float, d: float, speed: float, traffic: Neighbours
+        self, s: float, d: float, speed: float, traffic: Neighbours, path=None
     ) -> tuple[float, float, str]:
         """(a_req [m/s^2], TTC [s], id) of the most demanding vehicle ahead in the ego's path;
-        (0, inf, "") when nothing ahead is closing."""
+        (0, inf, "") when nothing ahead is closing. ``path``: (s, d) arrays of the plan
+        (None: the ego keeps its d)."""
         if not len(traffic):
             return 0.0, math.inf, ""
         v = self.vehicle
         p = self.params
-        in_path = np.abs(traffic.d - d) < 0.5 * (traffic.width + v.width) + p.lateral_margin
+        d_there = d if path is None else np.interp(traffic.s, path[0], path[1])
+        in_path = np.abs(traffic.d - d_there) < 0.5 * (traffic.width + v.width) + p.lateral_margin
         gap = traffic.s - 0.5 * traffic.length - (s + v.cg_to_front)
         closing = speed - traffic.speed
         sel = in_path & (gap > -0.5 * v.length) & (closing > 0.0)
@@ -55,10 +58,12 @@ class EmergencyBrake:
         k = int(np.argmax(a_req))
         return float(a_req[k]), float(np.min(ttc)), traffic.ids[int(np.flatnonzero(sel)[k])]
 
-    def update(self, t: float, s: float, d: float, speed: float, traffic: Neighbours) -> bool:
+    def update(
+        self, t: float, s: float, d: float, speed: float, traffic: Neighbours, path=None
+    ) -> bool:
         """Whether the layer brakes this tick (and the activation bookkeeping)."""
         p = self.params
-        a_req, ttc, who = self.required_decel(s, d, speed, traffic)
+        a_req, ttc, who = self.required_decel(s, d, speed, traffic, path)
         if not self.active:
             if a_req > p.trigger_decel or ttc < p.trigger_ttc:
                 self.active = True
