@@ -1,10 +1,19 @@
-"""One wrapper around clarabel: a persistent QP with a fixed sparsity pattern.
+"""The one QP layer: problems built from named row blocks, two solvers, one result.
 
     minimise  1/2 x'Px + q'x   subject to   A x <= b   (rows [0, n_eq) are equalities)
 
-The pattern of P and A is fixed when the problem is built; each solve may replace the
-numbers (same pattern) and the vectors. Callers read ``QpResult.ok``; nothing raises
-on an infeasible or failed solve.
+``RowBlocks`` assembles A from named blocks (equalities first) and hands back each
+block's rows as a slice, so no planner counts row offsets. The pattern of P and A is
+fixed when a solver is built; each solve may replace the numbers (same pattern, CSC
+``data`` order) and the vectors. ``make_qp(solver, ...)`` picks the solver:
+
+* ``"clarabel"`` (``ClarabelQp``): interior point on the sparse problem, updated in place.
+* ``"daqp"`` (``DaqpQp``): the dual active-set solver on the dense problem; equality
+  rows are eliminated first (condensed: x = T u + S b_eq, u the remaining columns), it
+  warm-starts from the previous solve's active set, and wherever DAQP reports anything
+  but success the same problem goes to clarabel (``QpResult.fallback``).
+
+Callers read ``QpResult.ok``; nothing raises on an infeasible or failed solve.
 """
 
 from __future__ import annotations
@@ -13,23 +22,31 @@ import time
 from dataclasses import dataclass
 
 import clarabel
+import daqp
 import numpy as np
 import scipy.sparse as sp
 
-_SOLVED = {clarabel.SolverStatus.Solved}
-_ALMOST = {clarabel.SolverStatus.AlmostSolved}
-_INFEASIBLE = {
-    clarabel.SolverStatus.PrimalInfeasible,
-    clarabel.SolverStatus.AlmostPrimalInfeasible,
-}
+SOLVERS = ("daqp", "clarabel")
+
+_DAQP_STATUS = {
+    1: "Solved", 2: "Solved", -1: "PrimalInfeasible", -2: "Cycling", -3: "DualInfeasible",
+    -4: "MaxIterations", -5: "NonConvex", -6: "OverdeterminedWarmStart", -7: "MaxTime",
+}  # fmt: skip
+_DAQP_INF = 1e30  # DAQP's "no bound"
+_DAQP_EQUALITY = 5  # sense flags: active (1) + immutable (4)
+_DAQP_ACTIVE = 1
+_SINGULAR_PIVOT = 1e-12  # [-] |pivot| / max |pivot| of an elimination block this small: singular
 
 
 @dataclass(frozen=True)
 class QpResult:
     x: np.ndarray  # [-] primal solution (NaN-free only when ok)
-    status: str  # clarabel's status name, or "NonFinite" when the data held NaN/inf
-    solve_time: float  # [s] wall-clock time of update + solve
+    status: str  # clarabel's status names; DAQP's flags mapped onto them; "NonFinite" data
+    solve_time: float  # [s] wall-clock time of update + solve (+ fallback)
     iterations: int
+    solver: str = "clarabel"  # the solver whose answer this is
+    active: np.ndarray | None = None  # (m,) bool rows active at x (DAQP), for warm starts
+    fallback: bool = False  # DAQP failed on this problem and clarabel answered it
 
     @property
     def ok(self) -> bool:
@@ -50,8 +67,73 @@ def default_settings() -> clarabel.DefaultSettings:
     return s
 
 
-class PersistentQp:
+def check_solver(name: str) -> str:
+    if name not in SOLVERS:
+        raise ValueError(f"QP solver {name!r}: expected one of {', '.join(SOLVERS)}")
+    return name
+
+
+# ============================================================================ rows
+
+
+class RowBlocks:
+    """Constraint rows A x <= b from named blocks: every equality block before the
+    first inequality block, so each block's slice is final when it is added."""
+
+    def __init__(self, n: int) -> None:
+        self.n = int(n)
+        self._blocks: list[sp.spmatrix] = []
+        self._slices: dict[str, slice] = {}
+        self.m = 0
+        self.n_eq = 0
+
+    def equal(self, name: str, A: sp.spmatrix | np.ndarray) -> slice:
+        """Rows A x = b (equalities)."""
+        if self.m != self.n_eq:
+            raise ValueError(f"equality block {name!r} after an inequality block")
+        rows = self._add(name, A)
+        self.n_eq = self.m
+        return rows
+
+    def below(self, name: str, A: sp.spmatrix | np.ndarray) -> slice:
+        """Rows A x <= b."""
+        return self._add(name, A)
+
+    def _add(self, name: str, A: sp.spmatrix | np.ndarray) -> slice:
+        A = sp.csr_matrix(A)
+        if A.shape[1] != self.n:
+            raise ValueError(f"block {name!r} has {A.shape[1]} columns, expected {self.n}")
+        if name in self._slices:
+            raise ValueError(f"block {name!r} added twice")
+        rows = slice(self.m, self.m + A.shape[0])
+        self._slices[name] = rows
+        self._blocks.append(A)
+        self.m += A.shape[0]
+        return rows
+
+    def __getitem__(self, name: str) -> slice:
+        return self._slices[name]
+
+    def matrix(self) -> sp.csc_matrix:
+        """A in CSC (structural zeros of the blocks kept)."""
+        return sp.vstack(self._blocks, format="csc")
+
+    def data_positions(self, pattern: sp.csc_matrix, *names: str) -> np.ndarray:
+        """Positions in ``pattern.data`` of every entry in the named blocks' rows."""
+        hit = np.zeros(pattern.indices.shape, dtype=bool)
+        for name in names:
+            rows = self._slices[name]
+            hit |= (pattern.indices >= rows.start) & (pattern.indices < rows.stop)
+        return np.flatnonzero(hit)
+
+
+# ============================================================================ clarabel
+
+
+class ClarabelQp:
     """A QP whose pattern is fixed at construction; ``solve`` updates values in place."""
+
+    solver = "clarabel"
 
     def __init__(
         self,
@@ -96,8 +178,7 @@ class PersistentQp:
         A_data: np.ndarray | None = None,
     ) -> QpResult:
         t0 = time.perf_counter()
-        arrays = [q, b] + [a for a in (P_data, A_data) if a is not None]
-        if not all(np.all(np.isfinite(a)) for a in arrays):
+        if not _all_finite(q, b, P_data, A_data):
             return QpResult(np.full(self.n, np.nan), "NonFinite", time.perf_counter() - t0, 0)
         kwargs = {"q": np.asarray(q, float), "b": np.asarray(b, float)}
         if P_data is not None:
@@ -110,18 +191,242 @@ class PersistentQp:
         return QpResult(x, str(sol.status), time.perf_counter() - t0, int(sol.iterations))
 
 
-def csc_data_index(pattern: sp.csc_matrix, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
-    """Positions in ``pattern.data`` of entries (rows[i], cols[i]), for in-place updates."""
-    rows = np.asarray(rows)
-    cols = np.asarray(cols)
-    out = np.empty(rows.shape, dtype=np.int64)
-    for i, (r, c) in enumerate(zip(rows.ravel(), cols.ravel(), strict=True)):
-        start, stop = pattern.indptr[c], pattern.indptr[c + 1]
-        hit = np.nonzero(pattern.indices[start:stop] == r)[0]
-        if hit.size != 1:
-            raise ValueError(f"entry ({r}, {c}) is not in the sparsity pattern")
-        out.flat[i] = start + hit[0]
-    return out
+PersistentQp = ClarabelQp  # the name its callers knew
+
+
+def _all_finite(*arrays: np.ndarray | None) -> bool:
+    return all(a is None or np.all(np.isfinite(a)) for a in arrays)
+
+
+# ============================================================================ DAQP
+
+
+class DaqpQp:
+    """``ClarabelQp``'s interface on DAQP: the same pattern, data order and result.
+
+    The equality rows E x = b_eq are eliminated once (and again only if their numbers
+    change): with x_e the columns ``eliminate`` (default the first n_eq, e.g. the
+    states of an MPC, E_e invertible) and u the others, x = T u + S b_eq. DAQP then
+    solves the dense QP in u: H = T'PT (rebuilt when P changes), f = T'(P S b_eq + q),
+    rows A_in T u <= b_in - A_in S b_eq. Each solve starts from the previous one's
+    active set; a failed warm start is retried cold, and anything but success goes to
+    a clarabel solver of the same sparse problem (``settings``), built at the first
+    failure and updated in place after that (``fallback=False``: DAQP's own answer).
+    """
+
+    solver = "daqp"
+
+    def __init__(
+        self,
+        P: sp.spmatrix,
+        A: sp.spmatrix,
+        n_eq: int = 0,
+        settings: clarabel.DefaultSettings | None = None,
+        fallback: bool = True,
+        iter_limit: int = 1000,
+        eliminate: np.ndarray | None = None,
+    ) -> None:
+        self._P = sp.triu(sp.csc_matrix(P), format="csc")
+        self._P.sort_indices()
+        self._A = sp.csc_matrix(A)
+        self._A.sort_indices()
+        self.n, self.m, self.n_eq = self._P.shape[0], self._A.shape[0], int(n_eq)
+        self._settings = settings
+        self._use_fallback = fallback
+        self._clarabel: ClarabelQp | None = None
+        self._P_data = self._P.data.astype(float)
+        self._A_data = self._A.data.astype(float)
+        elim = np.arange(self.n_eq) if eliminate is None else np.asarray(eliminate, int)
+        if elim.size != self.n_eq:
+            raise ValueError(f"{elim.size} eliminated columns for {self.n_eq} equalities")
+        self._elim = elim
+        self._keep = np.setdiff1d(np.arange(self.n), elim)
+        self._in = _RowMap(self._A, self.n_eq, self.m)
+        self._eq = _RowMap(self._A, 0, self.n_eq)
+        self._P_perm = _symmetric_map(self._P)
+        self._condense()
+        self._model = daqp.Model()
+        self._model.settings = {"iter_limit": int(iter_limit)}
+        m_in = self.m - self.n_eq
+        self._blower = np.full(m_in, -_DAQP_INF)
+        self._sense = np.zeros(m_in, dtype=np.int32)
+        self._ready = False  # the model has been set up
+        self._warm = False  # self._sense holds the last solve's active set
+
+    @property
+    def P_pattern(self) -> sp.csc_matrix:
+        return self._P
+
+    @property
+    def A_pattern(self) -> sp.csc_matrix:
+        return self._A
+
+    def solve(
+        self,
+        q: np.ndarray,
+        b: np.ndarray,
+        P_data: np.ndarray | None = None,
+        A_data: np.ndarray | None = None,
+    ) -> QpResult:
+        t0 = time.perf_counter()
+        if not _all_finite(q, b, P_data, A_data):
+            return QpResult(np.full(self.n, np.nan), "NonFinite", time.perf_counter() - t0, 0,
+                            self.solver)  # fmt: skip
+        self._load(P_data, A_data)
+        q, b = np.asarray(q, float), np.asarray(b, float)
+        shift = self._S @ b[: self.n_eq] if self.n_eq else None
+        H, A_c = self._matrices()  # first: the vectors use the new matrices
+        f, b_c = self._vectors(q, b, shift)
+        flag, u, iters, lam = self._daqp(H, A_c, f, b_c)
+        if flag < 0 and self._warm:  # a stale active set can be inconsistent: cold start
+            self._warm = False
+            flag, u, retry, lam = self._daqp(None, None, f, b_c)
+            iters += retry
+        if flag < 0:
+            self._warm = False
+            return self._fall_back(q, b, flag, iters, t0)
+        active_in = lam != 0.0
+        self._sense[:] = np.where(active_in, _DAQP_ACTIVE, 0)
+        self._warm = True
+        x = u if shift is None else self._T @ u + shift
+        active = np.r_[np.ones(self.n_eq, bool), active_in]
+        return QpResult(x, _DAQP_STATUS.get(flag, "Solved"), time.perf_counter() - t0, iters,
+                        self.solver, active)  # fmt: skip
+
+    # ---------------------------------------------------------------- internals
+
+    def _load(self, P_data: np.ndarray | None, A_data: np.ndarray | None) -> None:
+        """Take new numbers; mark what the condensed problem must rebuild."""
+        if P_data is not None:
+            self._P_data = np.array(P_data, dtype=float)
+            self._H = None
+        if A_data is not None:
+            A_data = np.array(A_data, dtype=float)
+            eq = self._eq.perm
+            changed = not np.array_equal(A_data[eq], self._A_data[eq])
+            self._A_data = A_data
+            if changed:
+                self._condense()
+            self._Ac = None
+
+    def _condense(self) -> None:
+        """T and S of x = T u + S b_eq from the equality rows' numbers."""
+        self._H = self._Ac = None
+        if not self.n_eq:
+            self._T = self._S = None
+            return
+        E = self._eq.fill(self._A_data).toarray()
+        E_e, E_u = E[:, self._elim], E[:, self._keep]
+        pivots = np.abs(np.linalg.qr(E_e, mode="r").diagonal())
+        if pivots.min() <= _SINGULAR_PIVOT * max(pivots.max(), 1e-300):
+            raise ValueError("the eliminated columns of the equality rows are singular")
+        inv = np.linalg.inv(E_e)
+        T = np.zeros((self.n, self._keep.size))
+        T[self._keep, np.arange(self._keep.size)] = 1.0
+        T[self._elim] = -inv @ E_u
+        S = np.zeros((self.n, self.n_eq))
+        S[self._elim] = inv
+        self._T, self._S = T, S
+
+    def _matrices(self) -> tuple[np.ndarray | None, np.ndarray | None]:
+        """(H, A_c) of the condensed problem, each None if unchanged since the last solve."""
+        H = A_c = None
+        if self._H is None:
+            P = self._P_perm.fill(self._P_data)
+            H = P.toarray() if self._T is None else self._T.T @ (P @ self._T)
+            self._H = H
+        if self._Ac is None:
+            A_in = self._in.fill(self._A_data)
+            A_c = A_in.toarray() if self._T is None else np.asarray(A_in @ self._T)
+            self._Ac = A_c
+        return H, A_c
+
+    def _vectors(
+        self, q: np.ndarray, b: np.ndarray, shift: np.ndarray | None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(f, upper bounds) of the condensed problem."""
+        if shift is None:
+            return q, b
+        P = self._P_perm.matrix
+        A_in = self._in.matrix
+        return self._T.T @ (P @ shift + q), b[self.n_eq :] - A_in @ shift
+
+    def _daqp(
+        self, H: np.ndarray | None, A_c: np.ndarray | None, f: np.ndarray, upper: np.ndarray
+    ) -> tuple[int, np.ndarray, int, np.ndarray]:
+        """(exit flag, u, iterations, multipliers) of one DAQP solve; H and A_c are
+        passed only when they changed since the model last saw them."""
+        sense = self._sense if self._warm else np.zeros_like(self._sense)
+        if not self._ready:
+            flag, _ = self._model.setup(self._H, f, self._Ac, upper, self._blower, sense)
+            if flag < 0:  # e.g. H not positive definite: the model stays unusable
+                return int(flag), np.full(self._keep.size, np.nan), 0, self._blower
+            self._ready = True
+        else:
+            self._model.update(H=H, f=f, A=A_c, bupper=upper, sense=sense)
+        u, _, flag, info = self._model.solve()
+        return int(flag), np.asarray(u, float), int(info["iterations"]), np.asarray(info["lam"])
+
+    def _fall_back(
+        self, q: np.ndarray, b: np.ndarray, flag: int, iterations: int, t0: float
+    ) -> QpResult:
+        """DAQP failed (exit flag ``flag``): clarabel on the same problem, if enabled."""
+        status = _DAQP_STATUS.get(flag, f"DaqpExit{flag}")
+        if not self._use_fallback:
+            return QpResult(np.full(self.n, np.nan), status, time.perf_counter() - t0,
+                            iterations, self.solver)  # fmt: skip
+        if self._clarabel is None:  # built from this problem: clarabel scales it once
+            P, A = self._P.copy(), self._A.copy()
+            P.data, A.data = self._P_data.copy(), self._A_data.copy()
+            self._clarabel = ClarabelQp(P, A, self.n_eq, self._settings)
+            res = self._clarabel.solve(q, b)
+        else:
+            res = self._clarabel.solve(q, b, P_data=self._P_data, A_data=self._A_data)
+        return QpResult(res.x, res.status, time.perf_counter() - t0,
+                        iterations + res.iterations, "clarabel", None, True)  # fmt: skip
+
+
+class _RowMap:
+    """Rows [lo, hi) of a CSC pattern as a CSR matrix whose ``data`` are gathered from
+    a data vector in the pattern's order (``perm``; ``tags``: that order per entry)."""
+
+    def __init__(
+        self, pattern: sp.csc_matrix, lo: int, hi: int, tags: np.ndarray | None = None
+    ) -> None:
+        tagged = pattern.copy()
+        tagged.data = (np.arange(pattern.nnz) if tags is None else tags) + 1.0  # none is 0
+        sub = sp.csr_matrix(tagged[lo:hi])
+        sub.sort_indices()
+        self.perm = sub.data.astype(np.int64) - 1
+        self.matrix = sub
+
+    def fill(self, data: np.ndarray) -> sp.csr_matrix:
+        self.matrix.data[:] = data[self.perm]
+        return self.matrix
+
+
+def _symmetric_map(upper: sp.csc_matrix) -> _RowMap:
+    """The full symmetric P as a ``_RowMap`` over its upper triangle's data order."""
+    tagged = upper.copy()
+    tagged.data = np.arange(1, upper.nnz + 1, dtype=float)
+    both = sp.csc_matrix(tagged + sp.triu(tagged, k=1).T)  # mirrored entries share a tag
+    both.sort_indices()
+    return _RowMap(both, 0, upper.shape[0], tags=both.data.astype(np.int64) - 1)
+
+
+def make_qp(
+    solver: str,
+    P: sp.spmatrix,
+    A: sp.spmatrix,
+    n_eq: int = 0,
+    settings: clarabel.DefaultSettings | None = None,
+    **daqp_options: object,
+) -> ClarabelQp | DaqpQp:
+    """A persistent QP on ``solver`` ("daqp" | "clarabel"); ``settings`` are clarabel's
+    (the solver itself, or DAQP's fallback)."""
+    if check_solver(solver) == "clarabel":
+        return ClarabelQp(P, A, n_eq, settings)
+    return DaqpQp(P, A, n_eq, settings, **daqp_options)
 
 
 def csc_entries(pattern: sp.csc_matrix) -> tuple[np.ndarray, np.ndarray]:

@@ -1,4 +1,5 @@
-"""Each QP's tuned clarabel settings reproduce the default settings' optimum.
+"""Each QP's tuned clarabel settings reproduce the default settings' optimum, and DAQP
+(``qp.DaqpQp``, the equalities eliminated) reproduces clarabel's.
 
 ``tests/data/qps_<owner>.npz`` hold QPs recorded along the paper scenarios S1 and S3
 by ``tools/record_qps.py`` (evenly spaced over the run; one sparsity pattern per file).
@@ -11,6 +12,11 @@ minimiser (1e-6). The speed QPs' end-of-horizon states are ill-conditioned in th
 solver's sense: clarabel's own defaults, updated in place, differ from a fresh solve
 by up to 1.8e-3 m there and 5e-4 m/s in the planned speeds. For them the planned
 speeds (the odd entries of the state block) are held to 1e-3 m/s.
+
+DAQP solves the same sets in one persistent solver (warm-started, as in a run): the same
+optimal objective (relative 1e-6), the same minimiser for the MPC, the same planned
+speeds for the speed QPs, the same status where clarabel reports infeasibility; and
+when DAQP fails (an iteration limit of 1) clarabel answers and the result says so.
 """
 
 from pathlib import Path
@@ -20,10 +26,11 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from sumo_apf.config import SpeedPlanParams
+from sumo_apf.config import QpParams, SpeedPlanParams, default_config, with_overrides
 from sumo_apf.control import mpc
+from sumo_apf.errors import ConfigError
 from sumo_apf.planning import speed
-from sumo_apf.qp import PersistentQp, default_settings
+from sumo_apf.qp import DaqpQp, PersistentQp, RowBlocks, default_settings, make_qp
 
 DATA = Path(__file__).parent / "data"
 TUNED = {
@@ -33,6 +40,9 @@ TUNED = {
 }
 TOLERANCE = 1e-6  # [-] on the relative objective and the MPC's minimiser
 SPEED_TOLERANCE = 1e-3  # [m/s] on the speed QPs' planned speeds
+# [m/s] DAQP against clarabel's defaults on the speed QPs: clarabel's side of the gap
+# (DAQP's objective is the lower one) reaches 1.2e-3 m/s on the lane-change set
+DAQP_SPEED_TOLERANCE = 2e-3
 STATES = 2 * SpeedPlanParams().horizon  # [-] speed QPs: [s_k or Dds_k, v_k or Dv_k] first
 
 
@@ -81,3 +91,125 @@ def test_tuned_settings_reproduce_the_default_optimum(owner):
             speeds = slice(1, STATES, 2)
             assert np.max(np.abs(res.x[speeds] - x_ref[speeds])) <= SPEED_TOLERANCE, (owner, k)
     assert solved >= len(q) // 2
+
+
+def _fresh_default(P, A, n_eq, P_data, A_data, q, b):
+    P, A = P.copy(), A.copy()
+    P.data, A.data = P_data.copy(), A_data.copy()
+    cones = _cones(n_eq, A.shape[0])
+    return P, clarabel.DefaultSolver(P, q, A, b, cones, default_settings()).solve()
+
+
+@pytest.mark.parametrize("owner", sorted(TUNED))
+def test_daqp_reproduces_clarabels_optimum(owner):
+    P, A, n_eq, P_data, A_data, q, b = _load(owner)
+    daqp_qp = DaqpQp(P, A, n_eq, fallback=False)
+    solved = infeasible = 0
+    for k in range(len(q)):
+        res = daqp_qp.solve(q[k], b[k], P_data=P_data[k], A_data=A_data[k])
+        P_k, sol = _fresh_default(P, A, n_eq, P_data[k], A_data[k], q[k], b[k])
+        ref = str(sol.status)
+        if ref == "PrimalInfeasible":
+            assert res.status == ref, (owner, k)
+            infeasible += 1
+            continue
+        assert ref == "Solved" and res.status == "Solved" and res.solver == "daqp", (owner, k)
+        solved += 1
+        obj = _objective(P_k, q[k], res.x)
+        assert abs(obj - sol.obj_val) <= TOLERANCE * max(1.0, abs(sol.obj_val)), (owner, k)
+        # an active-set solution is exact for its active set: never worse than clarabel's
+        assert obj <= sol.obj_val + 1e-9 * max(1.0, abs(sol.obj_val)), (owner, k)
+        x_ref = np.array(sol.x)
+        if owner == "LateralMpc":
+            assert np.max(np.abs(res.x - x_ref)) <= TOLERANCE, (owner, k)
+        else:  # the gap is clarabel's: its 1e-8 relative gap on objectives of ~1e4
+            speeds = slice(1, STATES, 2)
+            gap = np.max(np.abs(res.x[speeds] - x_ref[speeds]))
+            assert gap <= DAQP_SPEED_TOLERANCE, (owner, k)
+    assert solved >= len(q) // 2
+    if owner == "LaneChangeSpeedPlanner":
+        assert infeasible > 0  # the set holds refused lane changes: the status is checked
+
+
+@pytest.mark.parametrize("owner", sorted(TUNED))
+def test_a_failed_daqp_solve_falls_back_to_clarabel(owner):
+    P, A, n_eq, P_data, A_data, q, b = _load(owner)
+    fast = DaqpQp(P, A, n_eq, settings=default_settings(), iter_limit=1)
+    fell_back = 0
+    for k in range(len(q)):
+        res = fast.solve(q[k], b[k], P_data=P_data[k], A_data=A_data[k])
+        P_k, sol = _fresh_default(P, A, n_eq, P_data[k], A_data[k], q[k], b[k])
+        if res.fallback:
+            fell_back += 1
+            assert res.solver == "clarabel" and res.active is None
+        assert res.status == str(sol.status), (owner, k)
+        if res.ok:
+            obj = _objective(P_k, q[k], res.x)
+            assert abs(obj - sol.obj_val) <= TOLERANCE * max(1.0, abs(sol.obj_val)), (owner, k)
+    assert fell_back > 0
+
+
+def test_a_non_convex_problem_goes_to_clarabel_and_is_reported():
+    P = sp.csc_matrix(-np.eye(2))  # DAQP refuses a negative definite H
+    A = sp.csc_matrix(np.vstack([np.eye(2), -np.eye(2)]))
+    res = DaqpQp(P, A).solve(np.zeros(2), np.ones(4))
+    assert res.fallback and res.solver == "clarabel"
+
+
+def test_warm_start_keeps_the_active_set():
+    P = sp.csc_matrix(np.eye(2))
+    A = sp.csc_matrix(np.array([[1.0, 0.0], [0.0, 1.0]]))
+    qp = DaqpQp(P, A)
+    first = qp.solve(np.array([-2.0, 0.5]), np.array([1.0, 1.0]))
+    assert first.ok and first.active.tolist() == [True, False]
+    np.testing.assert_allclose(first.x, [1.0, -0.5], atol=1e-12)
+    again = qp.solve(np.array([-3.0, 0.5]), np.array([1.0, 1.0]))
+    assert again.ok and again.active.tolist() == [True, False]
+
+
+def test_condensed_equalities_give_the_sparse_answer():
+    """min x0^2 + x1^2 + u^2 with x0 = 1 + u, x1 = x0 + u and x1 <= 0.5."""
+    P = sp.csc_matrix(2.0 * np.eye(3))
+    rows = RowBlocks(3)
+    dyn = rows.equal("dynamics", np.array([[1.0, 0.0, -1.0], [-1.0, 1.0, -1.0]]))
+    cap = rows.below("cap", np.array([[0.0, 1.0, 0.0]]))
+    assert (dyn, cap) == (slice(0, 2), slice(2, 3)) and rows["cap"] == cap
+    b = np.zeros(rows.m)
+    b[dyn], b[cap] = [1.0, 0.0], 0.5
+    q = np.zeros(3)
+    a = make_qp("daqp", P, rows.matrix(), rows.n_eq).solve(q, b)
+    c = make_qp("clarabel", P, rows.matrix(), rows.n_eq, default_settings()).solve(q, b)
+    assert a.ok and c.ok and a.solver == "daqp" and not a.fallback
+    np.testing.assert_allclose(a.x, c.x, atol=1e-7)
+
+
+def test_row_blocks_refuse_an_equality_after_an_inequality():
+    rows = RowBlocks(2)
+    rows.below("box", np.eye(2))
+    with pytest.raises(ValueError):
+        rows.equal("late", np.eye(2))
+    with pytest.raises(ValueError):
+        rows.below("box", np.eye(2))
+
+
+def test_qp_solver_is_validated():
+    cfg = default_config()
+    assert cfg.qp.solver == "daqp"
+    assert with_overrides(cfg, {"qp.solver": "clarabel"}).qp.solver == "clarabel"
+    with pytest.raises(ConfigError):
+        with_overrides(cfg, {"qp.solver": "osqp"})
+    with pytest.raises(ValueError):
+        make_qp("osqp", sp.eye(1), sp.eye(1))
+
+
+@pytest.mark.parametrize("gap", [None, 40.0, 8.0])
+def test_speed_planners_agree_on_both_solvers(gap):
+    cfg = default_config()
+    plans = [
+        speed.CarFollowingMpc(cfg.speed, cfg.vehicle, cfg.apf, cfg.longitudinal, QpParams(s)).plan(
+            20.0, 0.0, gap, v_lead=15.0, v_desired=25.0
+        )
+        for s in ("daqp", "clarabel")
+    ]
+    assert all(p.ok for p in plans)
+    np.testing.assert_allclose(plans[0].v, plans[1].v, atol=SPEED_TOLERANCE)

@@ -23,9 +23,10 @@ beyond it, so the rows are always feasible.
 
 Why condensed: it is the same QP as the sparse form with the states as variables
 (``tests/test_mpc.py`` solves both and compares the optimum), with N_c + 1 instead of
-4 N_p + 2 N_c + 1 variables; a clarabel solve takes ~0.14 ms instead of ~0.5 ms.
-H and Theta change with the speed every tick; their patterns (dense blocks, structural
-zeros kept) never do.
+4 N_p + 2 N_c + 1 variables: small and dense, the shape DAQP (``qp.solver = "daqp"``,
+the default) is made for; it warm-starts from the previous tick's active set and hands
+a tick it fails to clarabel. H and Theta change with the speed every tick; their
+patterns (dense blocks, structural zeros kept) never do.
 """
 
 from __future__ import annotations
@@ -37,11 +38,11 @@ import clarabel
 import numpy as np
 import scipy.sparse as sp
 
-from sumo_apf.config import LateralMpcParams, VehicleParams
+from sumo_apf.config import LateralMpcParams, QpParams, VehicleParams
 from sumo_apf.control import bicycle
 from sumo_apf.control.bicycle import IDX_PSI, IDX_Y
 from sumo_apf.prediction import held_input_map, matrix_powers
-from sumo_apf.qp import PersistentQp, QpResult, csc_entries, default_settings
+from sumo_apf.qp import ClarabelQp, QpResult, RowBlocks, csc_entries, default_settings, make_qp
 
 _OUTPUTS = [IDX_PSI, IDX_Y]  # rows of C: the outputs [psi, Y] of the state
 
@@ -92,14 +93,22 @@ class LateralCommand:
     steer: float  # [rad] command to apply now (within limits always)
     status: str  # solver status ("Solved", ..., "NonFinite", "BadShape")
     solve_time: float  # [s] wall-clock time of the QP update + solve
-    iterations: int  # [-] interior-point iterations
+    iterations: int  # [-] solver iterations (active-set or interior-point)
     ok: bool  # False -> this is the documented fallback (previous command held)
+    solver: str = "clarabel"  # the solver that answered ("daqp" or "clarabel")
+    qp_fallback: bool = False  # DAQP failed this tick and clarabel solved it
 
 
 class LateralMpc:
     """One persistent QP; ``step`` relinearises at the current speed and solves it."""
 
-    def __init__(self, vehicle: VehicleParams, params: LateralMpcParams, dt: float) -> None:
+    def __init__(
+        self,
+        vehicle: VehicleParams,
+        params: LateralMpcParams,
+        dt: float,
+        qp: QpParams | None = None,
+    ) -> None:
         if not dt > 0:
             raise ValueError(f"dt = {dt} s: expected > 0")
         if not 1 <= params.control_horizon <= params.horizon:
@@ -108,6 +117,7 @@ class LateralMpc:
         self.params = params
         self.dt = float(dt)
         self.failures = 0
+        self.qp_fallbacks = 0  # [-] ticks DAQP failed and clarabel answered
         self._last_steer = 0.0  # [rad] last command returned, for a non-finite u_{-1}
         self._rate_step = vehicle.max_steer_rate * self.dt  # [rad] |Du| bound per tick
         # [rad] what k + 1 ticks at the rate limit take off |delta|, k = 0..N_c-1
@@ -116,7 +126,6 @@ class LateralMpc:
         npred, nc = params.horizon, params.control_horizon
         self.n_pred, self.n_ctrl = npred, nc
         n_out = 2 * npred  # rows of y = [psi_1, Y_1, psi_2, Y_2, ...]
-        self._n_out = n_out
 
         self._lower = np.tril(np.ones((nc, nc)))  # delta = delta_{-1} + lower @ Du
         # pulse response -> [the outputs' response to each Du (step-major); to delta_{-1}]
@@ -134,24 +143,17 @@ class LateralMpc:
         self._H = np.zeros_like(H)
         self._H[nc, nc] = 2.0 * params.slack_weight
         self._move_cost = 2.0 * params.r_steer_rate * np.eye(nc)  # the R sum Du^2 block of H
-        A = np.zeros((2 * n_out + 4 * nc + 1, nc + 1))
-        A[:n_out, :nc] = 1.0
-        A[n_out : 2 * n_out, :nc] = 1.0
-        A[: 2 * n_out, nc] = -1.0
-        boxes = np.vstack([self._lower, -self._lower, np.eye(nc), -np.eye(nc)])
-        A[2 * n_out : 2 * n_out + 4 * nc, :nc] = boxes
-        A[-1, nc] = -1.0
+        rows = self._rows = _constraint_rows(n_out, nc)
+        A = rows.matrix().toarray()
         self._A = A.copy()
-        self._qp = PersistentQp(
-            sp.csc_matrix(H), sp.csc_matrix(A), n_eq=0, settings=solver_settings()
-        )
+        solver = (qp or QpParams()).solver
+        self._qp = make_qp(solver, sp.csc_matrix(H), sp.csc_matrix(A), settings=solver_settings())
         self._P_at = csc_entries(self._qp.P_pattern)
         self._A_at = csc_entries(self._qp.A_pattern)
 
         # ---- the constant part of b: the Du boxes (the delta boxes are set every tick)
-        self._b = np.zeros(A.shape[0])
-        o = 2 * n_out
-        self._b[o + 2 * nc : o + 4 * nc] = self._rate_step  # last row: -eps <= 0
+        self._b = np.zeros(rows.m)
+        self._b[rows["rate_up"]] = self._b[rows["rate_down"]] = self._rate_step
 
     # ------------------------------------------------------------------ public API
 
@@ -181,11 +183,12 @@ class LateralMpc:
         ref = np.column_stack([psi_ref, y_ref]).ravel()
         P_data, A_data, q, b = self._fill(Ad, Bd, x0, prev, ref, bounds)
         res = self._qp.solve(q, b, P_data=P_data, A_data=A_data)
+        self.qp_fallbacks += res.fallback
         if not res.ok and res.status != "NonFinite":
             retry = self._default_solver(P_data, A_data).solve(q, b)
             res = QpResult(
                 retry.x, retry.status, res.solve_time + retry.solve_time,
-                res.iterations + retry.iterations,
+                res.iterations + retry.iterations, retry.solver, None, res.fallback,
             )  # fmt: skip
         if not res.ok:
             return self._fallback(
@@ -196,7 +199,9 @@ class LateralMpc:
         cmd = min(max(cmd, prev - self._rate_step), prev + self._rate_step)
         cmd = min(max(cmd, -bounds[0]), bounds[0])
         self._last_steer = cmd
-        return LateralCommand(cmd, res.status, res.solve_time, res.iterations, True)
+        return LateralCommand(
+            cmd, res.status, res.solve_time, res.iterations, True, res.solver, res.fallback
+        )
 
     def predict(
         self, Ad: np.ndarray, Bd: np.ndarray, x0: np.ndarray, prev: float
@@ -229,35 +234,34 @@ class LateralMpc:
         """New (P data, A data, q, b) for the linearisation (Ad, Bd), state x0, the
         previous command, the interleaved reference ``ref`` and the |delta_k| bounds
         (k = 0..N_c-1; the actuator's ``max_steer`` if None)."""
-        nc, n_out = self.n_ctrl, self._n_out
+        nc = self.n_ctrl
         theta, c = self.predict(Ad, Bd, x0, prev)
         weighted = theta.T * self._weights  # Theta' W
         H = self._H
         H[:nc, :nc] = 2.0 * (weighted @ theta)
         H[:nc, :nc] += self._move_cost
-        A = self._A
-        A[:n_out, :nc] = theta
-        A[n_out : 2 * n_out, :nc] = -theta
+        rows, A = self._rows, self._A
+        A[rows["y_up"], :nc] = theta
+        A[rows["y_down"], :nc] = -theta
 
         q = np.zeros(nc + 1)
         q[:nc] = 2.0 * (weighted @ (c - ref))
         b = self._b.copy()
-        b[:n_out] = ref + self._tol - c
-        b[n_out : 2 * n_out] = self._tol - ref + c
-        o = 2 * n_out
+        b[rows["y_up"]] = ref + self._tol - c
+        b[rows["y_down"]] = self._tol - ref + c
         if bounds is None:
             bounds = self.vehicle.max_steer
-        b[o : o + nc] = bounds - prev  # prev + lower Du <= delta_max,k
-        b[o + nc : o + 2 * nc] = bounds + prev  # -(prev + lower Du) <= delta_max,k
+        b[rows["steer_up"]] = bounds - prev  # prev + lower Du <= delta_max,k
+        b[rows["steer_down"]] = bounds + prev  # -(prev + lower Du) <= delta_max,k
         return H[self._P_at], A[self._A_at], q, b
 
-    def _default_solver(self, P_data: np.ndarray, A_data: np.ndarray) -> PersistentQp:
+    def _default_solver(self, P_data: np.ndarray, A_data: np.ndarray) -> ClarabelQp:
         """A solver with clarabel's defaults built from this tick's data: clarabel
         equilibrates once, at construction, so a solver built for other data would
         carry a scaling that fits this problem no better than none."""
         P, A = self._qp.P_pattern.copy(), self._qp.A_pattern.copy()
         P.data, A.data = P_data, A_data
-        return PersistentQp(P, A)
+        return ClarabelQp(P, A)
 
     def _fallback(
         self,
@@ -273,4 +277,20 @@ class LateralMpc:
         limit = self.vehicle.max_steer if math.isnan(steer_limit) else self._limit(steer_limit)
         held = min(max(held, -limit), limit)
         self._last_steer = held
-        return LateralCommand(held, status, solve_time, iterations, False)
+        return LateralCommand(held, status, solve_time, iterations, False, self._qp.solver)
+
+
+def _constraint_rows(n_out: int, nc: int) -> RowBlocks:
+    """The MPC's rows on z = [Du | eps]: ones where Theta goes (filled every tick)."""
+    rows = RowBlocks(nc + 1)
+    lower = np.tril(np.ones((nc, nc)))  # delta = delta_{-1} + lower @ Du
+    theta = np.hstack([np.ones((n_out, nc)), -np.ones((n_out, 1))])  # y - eps, slack
+    no_eps = np.zeros((nc, 1))
+    rows.below("y_up", theta)  # Theta Du - eps <= ref + tol - c
+    rows.below("y_down", theta)  # -Theta Du - eps <= tol - ref + c
+    rows.below("steer_up", np.hstack([lower, no_eps]))
+    rows.below("steer_down", np.hstack([-lower, no_eps]))
+    rows.below("rate_up", np.hstack([np.eye(nc), no_eps]))
+    rows.below("rate_down", np.hstack([-np.eye(nc), no_eps]))
+    rows.below("eps", np.r_[np.zeros(nc), -1.0][None, :])  # -eps <= 0
+    return rows

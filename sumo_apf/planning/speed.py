@@ -1,7 +1,10 @@
 """Speed planners of the paper: the lane-change QP (eqs 15-20) and the car-following
-MPC (eqs 21-23). Both are sparse, non-condensed QPs on a ``PersistentQp`` whose
-pattern is built once; each call scatters new numbers into q, b and (for the
-lane-change QP) A's CSC data with numpy, never looping over the horizon.
+MPC (eqs 21-23). Both are written as sparse QPs with the states as variables, their
+rows in named blocks (``qp.RowBlocks``), on a persistent solver whose pattern is built
+once (``qp.make_qp``: DAQP by default, which eliminates the dynamics' equalities so it
+sees only the inputs; clarabel solves the sparse form as written). Each call scatters
+new numbers into q, b and (for the lane-change QP) A's CSC data with numpy, never
+looping over the horizon.
 
 Common conventions: N = ``params.horizon`` steps of ``params.dt``; accelerations are
 held constant over a step (zero-order hold), so every prediction below is exact for a
@@ -26,10 +29,11 @@ from sumo_apf.config import (
     GRAVITY,
     ApfParams,
     LongitudinalParams,
+    QpParams,
     SpeedPlanParams,
     VehicleParams,
 )
-from sumo_apf.qp import PersistentQp, QpResult, default_settings
+from sumo_apf.qp import QpResult, RowBlocks, default_settings, make_qp
 
 # Both speed QPs keep clarabel's default tolerances and skip iterative refinement
 # (~40 % of a solve). On the recorded QPs of tests/test_qp_settings.py the planned
@@ -63,6 +67,7 @@ class SpeedPlan:
     status: str  # solver status, e.g. "Solved", "PrimalInfeasible", "NonFinite"
     solve_time: float  # [s] wall-clock time of the QP update(s) + solve(s)
     ok: bool  # feasible and finite
+    qp_fallback: bool = False  # DAQP failed on (one of) its QP(s) and clarabel answered
 
 
 @dataclass(frozen=True)
@@ -112,20 +117,17 @@ def _data_positions(pattern: sp.csc_matrix, rows: np.ndarray, cols: np.ndarray) 
     return pos
 
 
-def _row_positions(pattern: sp.csc_matrix, start: int, stop: int) -> np.ndarray:
-    """Positions in ``pattern.data`` of every entry in rows [start, stop)."""
-    return np.flatnonzero((pattern.indices >= start) & (pattern.indices < stop))
-
-
 def _difference(n: int) -> sp.csr_matrix:
     """(n, n) first difference: (D a)_k = a_k - a_{k-1}, a_{-1} handled through q / b."""
     return sp.csr_matrix(sp.eye(n) - sp.eye(n, k=-1))
 
 
-def _failed(t: np.ndarray, status: str, solve_time: float) -> SpeedPlan:
+def _failed(t: np.ndarray, status: str, solve_time: float, fallback: bool = False) -> SpeedPlan:
     n = t.size - 1
     nan = np.full(n + 1, np.nan)
-    return SpeedPlan(t.copy(), nan, nan.copy(), np.full(n, np.nan), status, solve_time, False)
+    return SpeedPlan(
+        t.copy(), nan, nan.copy(), np.full(n, np.nan), status, solve_time, False, fallback
+    )
 
 
 def _finite(*values: object) -> bool:
@@ -203,11 +205,14 @@ class LaneChangeSpeedPlanner:
         vehicle: VehicleParams,
         apf: ApfParams,
         limits: LongitudinalParams,
+        qp: QpParams | None = None,
     ) -> None:
         _check_params(params)
         self.params = params
         self.vehicle = vehicle
         self.apf = apf
+        self.solver = (qp or QpParams()).solver
+        self.qp_fallbacks = 0  # [-] QPs DAQP failed and clarabel answered
         self.n = int(params.horizon)
         self.dt = float(params.dt)
         self.t = self.dt * np.arange(self.n + 1)
@@ -241,29 +246,25 @@ class LaneChangeSpeedPlanner:
         sel_v = sp.kron(sp.eye(n), [[0.0, 1.0]])
         z_a = sp.csr_matrix((n, n))
         z_x = sp.csr_matrix((n, nx))
-        rows_v = sp.vstack([sp.hstack([sel_v, z_a]), sp.hstack([-sel_v, z_a])])
-        rows_a = sp.vstack([sp.hstack([z_x, sp.eye(n)]), sp.hstack([z_x, -sp.eye(n)])])
-        rows_safe = sp.hstack(
-            [sp.kron(np.ones((capacity, 1)), sel_s), sp.csr_matrix((capacity * n, n))]
-        )
-        A = sp.vstack([eq, rows_v, rows_a, rows_safe], format="csc")
-
-        self._n_eq = nx
-        self._r_vmax = nx
-        self._r_vmin = nx + n
-        self._r_a = nx + 2 * n
-        self._r_safe = nx + 4 * n
-        self._qp = PersistentQp(P, A, n_eq=self._n_eq, settings=solver_settings())
+        rows = self._rows = RowBlocks(nz)
+        rows.equal("dynamics", eq)
+        rows.below("v_max", sp.hstack([sel_v, z_a]))
+        rows.below("v_min", sp.hstack([-sel_v, z_a]))
+        rows.below("a_max", sp.hstack([z_x, sp.eye(n)]))
+        rows.below("a_min", sp.hstack([z_x, -sp.eye(n)]))
+        safe = sp.hstack([sp.kron(np.ones((capacity, 1)), sel_s), sp.csr_matrix((capacity * n, n))])
+        rows.below("safety", safe)  # vehicle j, step k: row j N + k
+        self._qp = make_qp(self.solver, P, rows.matrix(), rows.n_eq, solver_settings())
         pattern = self._qp.A_pattern
         self._A_data = pattern.data.copy()
         j, k = np.meshgrid(np.arange(capacity), np.arange(n), indexing="ij")
-        self._pos_safe = _data_positions(pattern, self._r_safe + j * n + k, 2 * k)
+        self._pos_safe = _data_positions(pattern, rows["safety"].start + j * n + k, 2 * k)
 
         self._q = np.zeros(nz)
-        self._b = np.zeros(self._qp.m)
-        self._b[self._r_a : self._r_a + n] = self.a_max
-        self._b[self._r_a + n : self._r_a + 2 * n] = -self.a_min
-        self._b[self._r_vmin : self._r_vmin + n] = -self.v_min
+        self._b = np.zeros(rows.m)
+        self._b[rows["a_max"]] = self.a_max
+        self._b[rows["a_min"]] = -self.a_min
+        self._b[rows["v_min"]] = -self.v_min
         self._q_v = 2 * np.arange(n) + 1
         self._A_d = A_d
 
@@ -315,7 +316,7 @@ class LaneChangeSpeedPlanner:
 
         v0 = max(float(v0), 0.0)
         a0 = min(max(float(a0), self.a_min), self.a_max)
-        n, t, p = self.n, self.t, self.params
+        t, p = self.t, self.params
         tk = t[1:]
         mu_g = self.vehicle.friction * GRAVITY
         # nominal positions: the fastest eq-16-feasible profile from v0 at s = 0 (the
@@ -338,31 +339,35 @@ class LaneChangeSpeedPlanner:
         q = self._q.copy()
         q[self._q_v] = -2.0 * p.lc_weight_speed * v0
         q[self._ia] = -2.0 * p.lc_weight_jerk * a0
+        rows = self._rows
         b = self._b.copy()
-        b[:2] = self._A_d @ np.array([0.0, v0])
+        b[rows["dynamics"]][:2] = self._A_d @ np.array([0.0, v0])  # x_1 = A_d x_0 + B_d a_0
         v_cap = np.maximum(cap, v0 + self.a_min * tk)
 
         A_data, b_safe = self._safety(v0, rel_s, speed, accel, length, active)
-        b[self._r_safe :] = b_safe
+        b[rows["safety"]] = b_safe
 
         # ---- eq 16 on windows around the nominal, then around the plan's own positions
         half = 0.5 * v0 * self.dt + 0.5 * p.lc_slip_window_accel * tk * tk
-        total = 0.0
+        total, fell_back = 0.0, False
         for _ in range(int(p.lc_slip_refinements) + 1):
             k_max = _max_abs_on_windows(path_s, kappa, s_bar - half, s_bar + half)
             v_slip = np.sqrt(mu_g / np.maximum(k_max, _MIN_CURVATURE))
-            b[self._r_vmax : self._r_vmax + n] = np.where(active, np.minimum(v_cap, v_slip), v_cap)
+            b[rows["v_max"]] = np.where(active, np.minimum(v_cap, v_slip), v_cap)
             res = self._qp.solve(q, b, A_data=A_data)
             total += res.solve_time
+            fell_back |= res.fallback
+            self.qp_fallbacks += res.fallback
             if not res.ok:
-                return _failed(t, res.status, total)
+                return _failed(t, res.status, total, fell_back)
             s_sol, v_sol, a_sol = self._unpack(res, v0)
             kap = np.abs(np.interp(s_sol[1:], path_s, kappa))
             bound = np.sqrt(mu_g / np.maximum(kap, _MIN_CURVATURE))
             if np.all(v_sol[1:][active] <= bound[active] + _SLIP_TOLERANCE):
-                return SpeedPlan(t.copy(), s_sol, v_sol, a_sol, res.status, total, True)
+                return SpeedPlan(t.copy(), s_sol, v_sol, a_sol, res.status, total, True,
+                                 fell_back)  # fmt: skip
             s_bar = s_sol[1:]
-        return _failed(t, "SlipBound", total)
+        return _failed(t, "SlipBound", total, fell_back)
 
     # ---------------------------------------------------------------- internals
 
@@ -516,6 +521,7 @@ class CarFollowingMpc:
         vehicle: VehicleParams,
         apf: ApfParams,
         limits: LongitudinalParams,
+        qp: QpParams | None = None,
     ) -> None:
         _check_params(params)
         if not 1 <= params.cf_control_horizon <= params.horizon:
@@ -523,6 +529,8 @@ class CarFollowingMpc:
         self.params = params
         self.vehicle = vehicle
         self.apf = apf
+        self.solver = (qp or QpParams()).solver
+        self.qp_fallbacks = 0  # [-] QPs DAQP failed and clarabel answered
         n, nc, dt = int(params.horizon), int(params.cf_control_horizon), float(params.dt)
         self.n, self.nc, self.dt = n, nc, dt
         self.t = dt * np.arange(n + 1)
@@ -530,7 +538,6 @@ class CarFollowingMpc:
         self.a_max = min(limits.max_accel, vehicle.friction * GRAVITY)  # [m/s^2]
         self.a_min = -min(limits.max_decel, vehicle.friction * GRAVITY)  # [m/s^2]
         self.da_max = params.cf_max_jerk * dt  # [m/s^2] |Da| per step
-        r = params.cf_slack_speed_scale
 
         nx = 2 * n
         self._ia = nx
@@ -555,40 +562,8 @@ class CarFollowingMpc:
         eq = sp.hstack(
             [sp.eye(nx) - sp.kron(sp.eye(n, k=-1), self._A_d), -sp.kron(hold, B_d), _zeros(nx, 1)]
         )
-        # ---- hard input rows
-        z_xc = _zeros(nc, nx)
-        z_c1 = _zeros(nc, 1)
-        rows_in = sp.vstack(
-            [
-                sp.hstack([z_xc, sp.eye(nc), z_c1]),
-                sp.hstack([z_xc, -sp.eye(nc), z_c1]),
-                sp.hstack([z_xc, diff, z_c1]),
-                sp.hstack([z_xc, -diff, z_c1]),
-            ]
-        )
-        # ---- soft state rows
-        sel_d = sp.kron(sp.eye(n), [[1.0, 0.0]])
-        sel_v = sp.kron(sp.eye(n), [[0.0, 1.0]])
-        z_nc = _zeros(n, nc)
-        e1 = -np.ones((n, 1))
-        er = -r * np.ones((n, 1))
-        gap = sp.kron(sp.eye(n), [[-1.0, th]])  # -Dds + t_h Dv (ds >= ds_s)
-        ttc = sp.kron(sp.eye(n), [[-1.0, th - params.cf_ttc]])  # ds >= TTC (v_h - v_obs)
-        rows_clear = sp.vstack([sp.hstack([sel_d, z_nc, e1]), sp.hstack([-sel_d, z_nc, e1])])
-        # v_h >= floor is hard (see _speed_bounds: always reachable), v_h <= ceiling soft
-        rows_speed = sp.vstack(
-            [sp.hstack([sel_v, z_nc, _zeros(n, 1)]), sp.hstack([-sel_v, z_nc, er])]
-        )
-        et = -params.cf_slack_ttc_scale * np.ones((n, 1))
-        rows_gap = sp.vstack([sp.hstack([gap, z_nc, e1]), sp.hstack([ttc, z_nc, et])])
-        row_eps = sp.csr_matrix(([-1.0], ([0], [nz - 1])), shape=(1, nz))
-        A = sp.vstack([eq, rows_in, rows_clear, rows_speed, rows_gap, row_eps], format="csc")
-
-        self._r_in = nx
-        self._r_clear = nx + 4 * nc
-        self._r_speed = self._r_clear + 2 * n
-        self._r_gap = self._r_speed + 2 * n
-        self._qp = PersistentQp(P, A, n_eq=nx, settings=solver_settings())
+        rows = self._rows = _car_following_rows(eq, n, nc, th, params)
+        self._qp = make_qp(self.solver, P, rows.matrix(), rows.n_eq, solver_settings())
 
         # ---- per-mode values of P and A
         P_pat, A_pat = self._qp.P_pattern, self._qp.A_pattern
@@ -603,17 +578,15 @@ class CarFollowingMpc:
         self._P_cruise[pos_d] = 0.0
         self._A_follow = A_pat.data.copy()
         self._A_cruise = self._A_follow.copy()
-        self._A_cruise[_row_positions(A_pat, self._r_clear, self._r_speed)] = 0.0
-        self._A_cruise[_row_positions(A_pat, self._r_gap, self._r_gap + 2 * n)] = 0.0
+        self._A_cruise[rows.data_positions(A_pat, *_FOLLOW_ONLY)] = 0.0
 
         # ---- constant parts of b
-        b = np.zeros(self._qp.m)
-        o = self._r_in
-        b[o : o + nc] = self.a_max
-        b[o + nc : o + 2 * nc] = -self.a_min
-        b[o + 2 * nc : o + 4 * nc] = self.da_max
-        b[self._r_clear : self._r_clear + n] = params.cf_max_clearance_excess
-        b[self._r_clear + n : self._r_speed] = params.cf_max_clearance_shortfall
+        b = np.zeros(rows.m)
+        b[rows["a_max"]] = self.a_max
+        b[rows["a_min"]] = -self.a_min
+        b[rows["jerk_up"]] = b[rows["jerk_down"]] = self.da_max
+        b[rows["clear_up"]] = params.cf_max_clearance_excess
+        b[rows["clear_down"]] = params.cf_max_clearance_shortfall
         self._b = b
         self._q = np.zeros(nz)
         self._q[self._ie] = params.cf_slack_linear_weight
@@ -698,25 +671,23 @@ class CarFollowingMpc:
         x0 = np.array([gap - (th * v_ego + d0), v_obs[0] - v_ego])
         w = leader_disturbance(s_obs, v_obs, dt)
 
+        rows = self._rows
+        w[0] += self._A_d @ x0  # x_1 = A_d x_0 + B_d a_0 + w_0
         b = self._b.copy()
-        b[: 2 * n] = w.ravel()
-        b[:2] += self._A_d @ x0
-        o = self._r_in
-        b[o + 2 * self.nc] += a_prev  # a_0 - a_{-1} <= da_max
-        b[o + 3 * self.nc] -= a_prev  # a_{-1} - a_0 <= da_max
+        b[rows["dynamics"]] = w.ravel()
+        b[rows["jerk_up"].start] += a_prev  # a_0 - a_{-1} <= da_max
+        b[rows["jerk_down"].start] -= a_prev  # a_{-1} - a_0 <= da_max
         vo = v_obs[1:]
-        r = self._r_speed
         floor, ceiling = self._speed_bounds(v_ego, a_prev, v_cap)
-        b[r : r + n] = vo - floor  # v_h >= floor (hard; no Dv_max here, see class doc)
-        b[r + n : r + 2 * n] = np.minimum(p.cf_max_speed_error, ceiling - vo)  # v_h <= ceiling
-        g = self._r_gap
+        b[rows["v_floor"]] = vo - floor  # v_h >= floor (hard; no Dv_max here, see class doc)
+        b[rows["v_ceiling"]] = np.minimum(p.cf_max_speed_error, ceiling - vo)  # v_h <= ceiling
         if follow:
-            b[g : g + n] = th * vo + d0 - p.cf_min_gap
-            b[g + n : g + 2 * n] = th * vo + d0
+            b[rows["gap"]] = th * vo + d0 - p.cf_min_gap
+            b[rows["ttc"]] = th * vo + d0
             P_data, A_data = self._P_follow, self._A_follow
         else:
-            b[self._r_clear : self._r_speed] = _OFF_ROW_B
-            b[g : g + 2 * n] = _OFF_ROW_B
+            for name in _FOLLOW_ONLY:
+                b[rows[name]] = _OFF_ROW_B
             P_data, A_data = self._P_cruise, self._A_cruise
         q = self._q.copy()
         q[self._ia] = -2.0 * p.cf_weight_jerk * a_prev
@@ -726,16 +697,49 @@ class CarFollowingMpc:
         else:
             self._loaded = None  # unknown until the update below has surely happened
         res = self._qp.solve(q, b, P_data=P_data, A_data=A_data)
+        self.qp_fallbacks += res.fallback
         if res.status != "NonFinite":  # (non-finite data never reach the solver)
             self._loaded = follow
         if not res.ok:
-            return _failed(self.t, res.status, res.solve_time)
+            return _failed(self.t, res.status, res.solve_time, res.fallback)
         x = res.x
         dv = x[1 : self._ia : 2]
         v = np.r_[v_ego, v_obs[1:] - dv]
         a = x[self._ia + np.minimum(np.arange(n), self.nc - 1)]
         s = np.r_[0.0, np.cumsum(v[:-1] * dt + 0.5 * a * dt * dt)]
-        return SpeedPlan(self.t.copy(), s, v, a, res.status, res.solve_time, True)
+        return SpeedPlan(self.t.copy(), s, v, a, res.status, res.solve_time, True, res.fallback)
+
+
+_FOLLOW_ONLY = ("clear_up", "clear_down", "gap", "ttc")  # rows switched off when cruising
+
+
+def _car_following_rows(
+    eq: sp.spmatrix, n: int, nc: int, th: float, params: SpeedPlanParams
+) -> RowBlocks:
+    """The car-following MPC's rows on z = [x_1 .. x_N | a_0 .. a_{Nc-1} | eps]."""
+    nx = 2 * n
+    rows = RowBlocks(nx + nc + 1)
+    rows.equal("dynamics", eq)
+    diff = _difference(nc)
+    z_xc, z_c1 = _zeros(nc, nx), _zeros(nc, 1)
+    for name, block in (("a_max", sp.eye(nc)), ("a_min", -sp.eye(nc)),
+                        ("jerk_up", diff), ("jerk_down", -diff)):  # fmt: skip
+        rows.below(name, sp.hstack([z_xc, block, z_c1]))  # hard input rows
+    sel_d = sp.kron(sp.eye(n), [[1.0, 0.0]])
+    sel_v = sp.kron(sp.eye(n), [[0.0, 1.0]])
+    z_nc = _zeros(n, nc)
+    e1 = -np.ones((n, 1))  # the slack's column, relaxation factor 1
+    rows.below("clear_up", sp.hstack([sel_d, z_nc, e1]))
+    rows.below("clear_down", sp.hstack([-sel_d, z_nc, e1]))
+    # v_h >= floor is hard (see _speed_bounds: always reachable), v_h <= ceiling soft
+    rows.below("v_floor", sp.hstack([sel_v, z_nc, _zeros(n, 1)]))
+    rows.below("v_ceiling", sp.hstack([-sel_v, z_nc, params.cf_slack_speed_scale * e1]))
+    gap = sp.kron(sp.eye(n), [[-1.0, th]])  # -Dds + t_h Dv (ds >= ds_s)
+    ttc = sp.kron(sp.eye(n), [[-1.0, th - params.cf_ttc]])  # ds >= TTC (v_h - v_obs)
+    rows.below("gap", sp.hstack([gap, z_nc, e1]))
+    rows.below("ttc", sp.hstack([ttc, z_nc, params.cf_slack_ttc_scale * e1]))
+    rows.below("eps", sp.csr_matrix(([-1.0], ([0], [nx + nc])), shape=(1, nx + nc + 1)))
+    return rows
 
 
 def car_following_matrices(dt: float, time_headway: float) -> tuple[np.ndarray, np.ndarray]:
