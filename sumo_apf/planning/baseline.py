@@ -364,7 +364,7 @@ class StandardPlanner:
         self.cfg = cfg
         self.line = line
         self.layout = layout
-        self.road = RoadSpeed(line, layout, cfg.road)
+        self.road = RoadSpeed(line, layout, cfg.road, cfg.vehicle)
         self.params: BaselineParams = cfg.baseline
         self.speed_planner = OptimalVelocityPlanner(self.params)
         self.smoother = ReplannedSmoother(cfg.apf, self.params.path_length + cfg.apf.settle_length)

@@ -31,7 +31,7 @@ class LaneKeepPlanner:
         self.cfg = cfg
         self.line = line
         self.layout = layout
-        self.road = RoadSpeed(line, layout, cfg.road)
+        self.road = RoadSpeed(line, layout, cfg.road, cfg.vehicle)
         self.lane: int | None = None  # the lane being kept, chosen at the first plan
 
     def plan(self, ego: EgoObservation, traffic: Neighbours) -> ReferenceTrajectory:

@@ -2,9 +2,13 @@
 
 Per lane, on a 1 m grid of the reference line's s:
 
-    v_road(s) = min(limit(s) * speed_limit_factor, sqrt(a_lat / |kappa(s)|))
+    v_road(s) = min(limit(s) * speed_limit_factor, sqrt(a_lat / |kappa(s)|),
+                    steer_rate_share * max_steer_rate / (L |dkappa/ds|))
 
-then a backward pass, v(s) <= sqrt(v(s + ds)^2 + 2 a_dec ds), so that at any s the cap
+The last term is the steering's own limit: following a curvature that changes at
+dkappa/ds takes a road-wheel rate of about L v dkappa/ds; entering an urban junction's
+5 m-radius turn faster than the steering can wind on left the ego 0.8 m wide of it.
+Then a backward pass, v(s) <= sqrt(v(s + ds)^2 + 2 a_dec ds), so that at any s the cap
 already allows for every slower stretch ahead at the anticipation deceleration a_dec.
 The planners take min(desired speed, v(s_ego)) as the speed they aim for, and cap their
 reference's speeds by v along it, so a 90 deg turn or a tight ramp is entered at the speed
@@ -15,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sumo_apf.config import RoadParams
+from sumo_apf.config import RoadParams, VehicleParams
 from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
 
@@ -24,7 +28,14 @@ _CURVATURE_WINDOW = 5  # [-] grid points: the cap uses the peak curvature within
 
 
 class RoadSpeed:
-    def __init__(self, line: ReferenceLine, layout: LaneLayout, params: RoadParams) -> None:
+    def __init__(
+        self,
+        line: ReferenceLine,
+        layout: LaneLayout,
+        params: RoadParams,
+        vehicle: VehicleParams | None = None,
+    ) -> None:
+        vehicle = vehicle if vehicle is not None else VehicleParams()
         self.params = params
         s = np.arange(0.0, line.length + _SPACING, _SPACING)
         s[-1] = min(s[-1], line.length)
@@ -39,6 +50,14 @@ class RoadSpeed:
         d = layout.centre(s[:, None], lanes[None, :])
         lane_kappa = kappa[:, None] / np.maximum(1.0 - kappa[:, None] * d, 0.2)
         curve = np.sqrt(params.max_lateral_accel / np.maximum(lane_kappa, 1e-9))
+        # |dkappa/ds| over the same window: the steering must wind on over a bend's entry
+        rate = np.abs(np.gradient(lane_kappa, s, axis=0))
+        rate = np.lib.stride_tricks.sliding_window_view(
+            np.pad(rate, ((_CURVATURE_WINDOW, _CURVATURE_WINDOW), (0, 0)), mode="edge"),
+            2 * _CURVATURE_WINDOW + 1, axis=0,
+        ).max(axis=-1)  # fmt: skip
+        steer = params.steer_rate_share * vehicle.max_steer_rate / vehicle.wheelbase
+        curve = np.minimum(curve, steer / np.maximum(rate, 1e-9))
         limit = layout.speed_limit(s[:, None], lanes[None, :]) * params.speed_limit_factor
         v2 = np.minimum(curve, limit) ** 2
         # backward pass: v^2(s) <= v^2(s + ds) + 2 a ds

@@ -64,7 +64,7 @@ class ApfPlanner:
         self.cfg = cfg
         self.line = line
         self.layout = layout
-        self.road = RoadSpeed(line, layout, cfg.road)
+        self.road = RoadSpeed(line, layout, cfg.road, cfg.vehicle)
         self.lane_change_speed = LaneChangeSpeedPlanner(
             cfg.speed, cfg.vehicle, cfg.apf, cfg.longitudinal
         )
