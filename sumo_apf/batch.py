@@ -89,13 +89,10 @@ def _row(spec: RunSpec, status: str, reason: str, wall: float, summary: dict | N
 
 
 def _rss_mb() -> float:
-    """The current process's resident set size [MB] (Linux /proc)."""
-    try:
-        with open("/proc/self/statm") as f:
-            pages = int(f.read().split()[1])
-        return pages * os.sysconf("SC_PAGE_SIZE") / 2**20
-    except (OSError, ValueError):
-        return float("nan")
+    """The current process's resident set size [MB]."""
+    import psutil
+
+    return psutil.Process().memory_info().rss / 2**20
 
 
 def execute_run(spec: RunSpec | dict, out_root: str | Path) -> dict:
@@ -429,36 +426,25 @@ def _dask_reason(exc: Exception) -> str:
 
 
 class BatchProgress:
-    """``done / total, failures, ETA`` on stderr: ``\\r`` on a terminal, a line per 10 %."""
+    """``done / total``, failures, elapsed and ETA: the shared tqdm bar (``sumo_apf.progress``),
+    on a terminal only. Skipped runs (complete before) count as done but not in the rate."""
 
-    def __init__(self, total: int, skipped: int, stream=None) -> None:
-        self.stream = stream if stream is not None else sys.stderr
-        self.tty = getattr(self.stream, "isatty", lambda: False)()
-        self.total, self.skipped = total, skipped
-        self.done = self.failed = 0
-        self.t0 = time.perf_counter()
-        self.next_line = 0.1
+    def __init__(self, total: int, skipped: int, desc: str = "runs", quiet: bool = False,
+                 stream=None) -> None:  # fmt: skip
+        from sumo_apf.progress import progress_bar
+
+        self.failed = 0
+        self.bar = progress_bar(total, "runs", desc, initial=skipped, quiet=quiet, stream=stream)
+        self.bar.set_postfix_str(f"{skipped} skipped, 0 failed", refresh=False)
+        self.skipped = skipped
 
     def update(self, row: dict) -> None:
-        self.done += 1
         self.failed += row["status"] != "complete"
-        todo = self.total - self.skipped
-        frac = self.done / todo if todo else 1.0
-        if not self.tty and frac + 1e-9 < self.next_line and self.done < todo:
-            return
-        self.next_line = (int(frac * 10 + 1e-9) + 1) / 10
-        wall = time.perf_counter() - self.t0
-        eta = wall / self.done * (todo - self.done)
-        line = (f"runs {self.done + self.skipped}/{self.total} ({self.skipped} skipped)  "
-                f"{100 * frac:5.1f} %  failed {self.failed}  elapsed {wall:6.0f} s  "
-                f"ETA {eta:6.0f} s")  # fmt: skip
-        self.stream.write(("\r" + line) if self.tty else line + "\n")
-        self.stream.flush()
+        self.bar.set_postfix_str(f"{self.skipped} skipped, {self.failed} failed", refresh=False)
+        self.bar.update(1)
 
     def close(self) -> None:
-        if self.tty and self.done:
-            self.stream.write("\n")
-            self.stream.flush()
+        self.bar.close()
 
 
 class BatchInterrupted(KeyboardInterrupt):
@@ -502,12 +488,12 @@ def run_batch(study: Study, out_root: Path, workers: int | None = None,
     def table() -> pd.DataFrame:
         return write_table([rows[r] for r in order if r in rows], path)
 
-    bar = BatchProgress(len(study.runs), len(study.runs) - len(todo)) if progress else None
+    bar = BatchProgress(len(study.runs), len(study.runs) - len(todo), study.name,
+                        quiet=not progress)  # fmt: skip
 
     def on_row(row: dict) -> None:
         rows[row["run_id"]] = row
-        if bar is not None:
-            bar.update(row)
+        bar.update(row)
         table()
 
     interrupted = False
@@ -520,8 +506,7 @@ def run_batch(study: Study, out_root: Path, workers: int | None = None,
     except KeyboardInterrupt:  # the workers are stopped by now; the table is written below
         interrupted = True
     finally:
-        if bar is not None:
-            bar.close()
+        bar.close()
         result = table()
     if interrupted:
         raise BatchInterrupted(result, len(study.runs), path)

@@ -1,48 +1,27 @@
 """Command line: ``sumo-apf run CONFIG.sumocfg [--out DIR] [--ego ID] [--end S] [--seed N]``,
 ``sumo-apf batch STUDY.toml --out DIR``, ``sumo-apf stats``, ``plot``, ``hazard-map``.
 
-Bad input is one line on stderr and exit code 2; Ctrl-C leaves the run marked
-incomplete and exits 130. A run that failed (``"status": "failed"``: the ego left the
-road or lost control) prints its summary, then one line on stderr naming the reason,
-where and when, and exits 1.
+Bad input is one line on stderr and exit code 2 (a time that is not a finite number > 0,
+``--gui`` without a display, ``--out`` holding a run unless ``--overwrite``); a refused run
+leaves no folder it created empty behind. Ctrl-C leaves the run marked incomplete and
+exits 130. A run that failed (``"status": "failed"``: the ego left the road or lost
+control) prints its summary, then one line on stderr naming the reason, where and when,
+and exits 1; so does a batch none of whose runs completed. Progress: one tqdm bar on
+stderr for ``run`` and ``batch``, on a terminal only, none with ``--quiet``.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
+import os
+import shutil
 import sys
 import time
 from pathlib import Path
 
 from sumo_apf.errors import InputError
 from sumo_apf.scenario import PLANNER_NAMES
-
-
-class _Progress:
-    """A one-line progress display on a terminal; a line per 10 % otherwise."""
-
-    def __init__(self, stream=sys.stderr) -> None:
-        self.stream = stream
-        self.tty = stream.isatty()
-        self.last_shown = -1.0
-        self.wall0 = time.perf_counter()
-
-    def __call__(self, t: float, s: float, length: float) -> None:
-        frac = min(max(s / length, 0.0), 1.0) if length > 0 else 0.0
-        step = 0.01 if self.tty else 0.1
-        if frac < self.last_shown + step:
-            return
-        self.last_shown = frac
-        wall = time.perf_counter() - self.wall0
-        line = (
-            f"t = {t:7.1f} s   s = {s:7.1f} / {length:.0f} m   {100 * frac:5.1f} %   {wall:5.1f} s"
-        )
-        self.stream.write(("\r" + line) if self.tty else line + "\n")
-        self.stream.flush()
-
-    def close(self) -> None:
-        if self.tty and self.last_shown >= 0:
-            self.stream.write("\n")
 
 
 def _default_out(config: Path, seed: int) -> Path:
@@ -71,40 +50,60 @@ def _print_summary(summary: dict, out_dir: Path) -> None:
         print(f"{key:<{width}}  {value}")
 
 
-def build_request(args: argparse.Namespace, end: float | None = None):
-    """RunRequest from a .sumocfg or a scenario .toml and the command-line options."""
-    from sumo_apf.config import default_config
-    from sumo_apf.cosim import RunRequest
-    from sumo_apf.scenario import load_scenario, write_sumo_files
+def _positive_time(value: float | None, flag: str) -> None:
+    """Refuse a time that is not a finite number > 0 (argparse's float takes nan and inf)."""
+    if value is not None and not (math.isfinite(value) and value > 0):
+        raise InputError(f"{flag} {value}: expected a finite time > 0 s")
+
+
+def _out_of(args: argparse.Namespace, config: Path, scenario) -> Path:
+    seed = args.seed if args.seed is not None else (scenario.seed if scenario else 42)
+    return Path(args.out) if args.out else _default_out(config, seed)
+
+
+def _load_input(args: argparse.Namespace, end: float | None):
+    """(config path, scenario or None, end, out folder), checked; nothing written yet."""
+    from sumo_apf.scenario import load_scenario
 
     config = Path(args.config)
     if not config.exists():
         raise InputError(f"{config}: file does not exist")
     end = end if end is not None else args.end
-    if end is not None and end <= 0:
-        raise InputError(f"--end {end}: expected a time > 0 s")
-    if config.suffix == ".toml":
-        scenario = load_scenario(config)
-        seed = args.seed if args.seed is not None else scenario.seed
-        out = Path(args.out) if args.out else _default_out(config, seed)
+    _positive_time(end, "--end")
+    scenario = load_scenario(config) if config.suffix == ".toml" else None
+    if scenario is not None and end is None:
+        _positive_time(scenario.end, f"{config}: scenario.end =")  # TOML has nan and inf too
+    return config, scenario, end, _out_of(args, config, scenario)
+
+
+def build_request(args: argparse.Namespace, end: float | None = None, loaded=None):
+    """RunRequest from a .sumocfg or a scenario .toml and the command-line options.
+
+    ``loaded``: ``_load_input``'s result when the caller already has it.
+    """
+    from sumo_apf.config import default_config
+    from sumo_apf.cosim import RunRequest
+    from sumo_apf.scenario import write_sumo_files
+
+    config, scenario, end, out = loaded if loaded is not None else _load_input(args, end)
+    if scenario is not None:
         return RunRequest(
             sumocfg=write_sumo_files(scenario, out / "scenario"),
             out_dir=out,
             end=end if end is not None else scenario.end,
-            seed=seed,
+            seed=args.seed if args.seed is not None else scenario.seed,
             gui=args.gui,
             planner=args.planner or scenario.planner,
             config=scenario.config,
             scripted=scenario.obstacles,
             ssm=getattr(args, "ssm", False),
         )
-    seed = args.seed if args.seed is not None else 42
     return RunRequest(
         sumocfg=config,
-        out_dir=Path(args.out) if args.out else _default_out(config, seed),
+        out_dir=out,
         ego_id=args.ego,
         end=end,
-        seed=seed,
+        seed=args.seed if args.seed is not None else 42,
         gui=args.gui,
         planner=args.planner or "apf",
         config=default_config(),
@@ -112,13 +111,57 @@ def build_request(args: argparse.Namespace, end: float | None = None):
     )
 
 
+def _check_display() -> None:
+    """sumo-gui without a display would fail only after traci's ~60 s of connection retries."""
+    if sys.platform.startswith("linux") and not (
+        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    ):
+        raise InputError("--gui: no display (neither DISPLAY nor WAYLAND_DISPLAY is set); "
+                         "run without --gui, or under xvfb-run")  # fmt: skip
+
+
+def _new_dirs(out: Path) -> list[Path]:
+    """The folders that writing into ``out`` would create, deepest first."""
+    new = []
+    path = out.absolute()
+    while not path.exists() and path != path.parent:
+        new.append(path)
+        path = path.parent
+    return new
+
+
+def _remove_refused(new_dirs: list[Path]) -> None:
+    """After a refused run: remove the folders it created (``_new_dirs(out / "scenario")``)
+    and left empty; the scenario files, if it made their folder, are its own and go first.
+    A folder that existed before, or holds anything else, stays."""
+    if new_dirs and new_dirs[0].is_dir():
+        shutil.rmtree(new_dirs[0], ignore_errors=True)  # the generated route file and .sumocfg
+    for folder in new_dirs[1:]:
+        try:
+            folder.rmdir()  # only if empty
+        except OSError:
+            return
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
     from sumo_apf.cosim import run
+    from sumo_apf.progress import RunProgress
 
-    request = build_request(args)
-    progress = _Progress()
+    if args.gui:
+        _check_display()
+    loaded = _load_input(args, None)
+    out = loaded[3]
+    if (out / "summary.json").is_file() and not args.overwrite:
+        raise InputError(f"{out}: already holds a run (summary.json); choose another --out, "
+                         "or pass --overwrite to replace it")  # fmt: skip
+    new_dirs = _new_dirs(out / "scenario")  # a scenario's files go there
+    progress = RunProgress(Path(args.config).stem, quiet=args.quiet)
     try:
+        request = build_request(args, loaded=loaded)
         summary = run(request, progress)
+    except InputError:
+        _remove_refused(new_dirs)
+        raise
     finally:
         progress.close()
     _print_summary(summary, request.out_dir)
@@ -136,8 +179,7 @@ def _cmd_hazard_map(args: argparse.Namespace) -> int:
     from sumo_apf.cosim import run
     from sumo_apf.plots import hazard_map
 
-    if args.at <= 0:
-        raise InputError(f"--at {args.at}: expected a time > 0 s")
+    _positive_time(args.at, "--at")
     config = Path(args.config)
     out = Path(args.out) if args.out else Path(f"{config.stem}-hazard-{args.at:g}s.png")
     with tempfile.TemporaryDirectory(prefix="sumo-apf-hazard-") as tmp:
@@ -231,13 +273,12 @@ def _cmd_batch(args: argparse.Namespace) -> int:
 
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers {args.workers}: expected at least 1")
-    if args.timeout is not None and args.timeout <= 0:
-        raise InputError(f"--timeout {args.timeout}: expected a time > 0 s")
+    _positive_time(args.timeout, "--timeout")
     out = Path(args.out)
     try:
         study = load_study(Path(args.study))
         table = run_batch(study, out, workers=args.workers, scheduler=args.scheduler,
-                          timeout=args.timeout)  # fmt: skip
+                          timeout=args.timeout, progress=not args.quiet)  # fmt: skip
     except BatchInterrupted as exc:  # not main()'s message: that one is for a single run
         print(f"sumo-apf: batch interrupted: {exc}", file=sys.stderr)
         return 130
@@ -248,6 +289,11 @@ def _cmd_batch(args: argparse.Namespace) -> int:
     print(f"{study.name}: {len(table)} runs: "
           + ", ".join(f"{counts.get(k, 0)} {k}" for k in ("complete", "failed", "timeout"))
           + f"; {out / 'runs.parquet'}")  # fmt: skip
+    if len(table) and not (table["status"] == "complete").any():
+        first = table["reason"].iloc[0]
+        print(f"sumo-apf: batch failed: none of the {len(table)} runs completed "
+              f"(first: {first}); reasons in {out / 'runs.parquet'}", file=sys.stderr)  # fmt: skip
+        return 1
     return 0
 
 
@@ -264,6 +310,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--end", type=float, help="simulation time to stop at [s]")
     p.add_argument("--seed", type=int, help="SUMO random seed (default: the scenario's, or 42)")
     p.add_argument("--gui", action="store_true", help="use sumo-gui through traci")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace the run already in --out (refused without it)")  # fmt: skip
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument(
         "--ssm", action="store_true",
         help="attach SUMO's SSM device to the ego (TTC, DRAC, PET) and add its minima",
@@ -314,6 +363,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
     b.add_argument("--scheduler", help="address of a Dask distributed scheduler")
     b.add_argument("--timeout", type=float, help="wall-clock limit per run [s] (default: none)")
+    b.add_argument("--quiet", action="store_true", help="no progress bar")
     b.set_defaults(func=_cmd_batch)
     return parser
 

@@ -371,10 +371,16 @@ def _s_range(runs: list[_Run]) -> tuple[float, float]:
     return max(min(s) - 10.0, 0.0), min(max(s) + 10.0, length)
 
 
+def _roads(runs: list[_Run]) -> list[tuple[RouteGeometry, float, float]]:
+    """Each road the runs drove (runs on one road share its geometry) and its stretch to draw."""
+    geos = {id(r.geo): r.geo for r in runs}.values()
+    return [(g, *_s_range([r for r in runs if r.geo is g])) for g in geos]
+
+
 def _paths_figure(runs: list[_Run], colours: dict, times: np.ndarray):
-    geo = runs[0].geo
-    s_lo, s_hi = _s_range(runs)
-    cx, cy = geo.line.to_cartesian(np.linspace(s_lo, s_hi, 200), 0.0)
+    roads = _roads(runs)
+    s_lo, s_hi = min(r[1] for r in roads), max(r[2] for r in roads)
+    cx, cy = np.hstack([g.line.to_cartesian(np.linspace(lo, hi, 200), 0.0) for g, lo, hi in roads])
     # [in] the overview's height: equal aspect, capped so that a long road stays an overview
     xy_height = float(np.clip(9.0 * np.ptp(cy) / max(np.ptp(cx), 1.0), 1.2, 5.0))
     fig, (ax_xy, ax_sd) = plt.subplots(
@@ -385,7 +391,8 @@ def _paths_figure(runs: list[_Run], colours: dict, times: np.ndarray):
         layout="constrained",
     )
     for ax, frenet in ((ax_xy, False), (ax_sd, True)):
-        _road(ax, geo, s_lo, s_hi, frenet)
+        for geo, lo, hi in roads:
+            _road(ax, geo, lo, hi, frenet)
         for i, run in enumerate(runs):
             cols = ("t", "s", "d") if frenet else ("t", "x", "y")
             for vid in run.others:

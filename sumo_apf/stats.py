@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
 import numpy as np
@@ -61,7 +60,7 @@ def run_table(run_dirs: list[Path]) -> pd.DataFrame:
 
 # -- batch studies: a folder with runs.parquet (``sumo-apf batch``) -----------------------
 
-Z95 = 1.959963984540054  # the standard normal's 97.5 % quantile
+CONFIDENCE = 0.95  # of the Wilson and t intervals
 TTC_CONFLICT = 1.5  # [s] a minimum TTC below this counts as a serious conflict
 TTC_CLIP = 10.0  # [s] minimum TTC clipped here in paired differences (inf = no conflict)
 CDF_CLIP = 60.0  # [s] the CDF's x range: runs at or beyond it (or never closing) end there
@@ -91,15 +90,31 @@ def sweep_columns(table: pd.DataFrame) -> list[str]:
     return cols[cols.index("run_id") + 1 : cols.index("status")]
 
 
-def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
+def wilson(k: int, n: int, confidence: float = CONFIDENCE) -> tuple[float, float]:
     """Wilson score interval of a proportion k / n (NaN, NaN for n = 0)."""
     if n == 0:
         return float("nan"), float("nan")
-    p = k / n
-    denom = 1 + z * z / n
-    centre = (p + z * z / (2 * n)) / denom
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
-    return max(0.0, centre - half), min(1.0, centre + half)
+    from scipy.stats import binomtest
+
+    ci = binomtest(int(k), int(n)).proportion_ci(confidence_level=confidence, method="wilson")
+    return float(ci.low), float(ci.high)
+
+
+def t_interval(d: np.ndarray, confidence: float = CONFIDENCE) -> tuple[float, float]:
+    """Student t interval of the mean of ``d`` (NaN, NaN for fewer than 2 values).
+
+    All values equal gives the point (mean, mean): scipy warns of its zero variance.
+    """
+    if len(d) < 2:
+        return float("nan"), float("nan")
+    import warnings
+
+    from scipy.stats import ttest_1samp
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        ci = ttest_1samp(d, 0.0).confidence_interval(confidence_level=confidence)
+    return float(ci.low), float(ci.high)
 
 
 def _min_ttc(table: pd.DataFrame) -> np.ndarray:
@@ -156,8 +171,6 @@ def paired_comparison(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
     difference of minimum TTC clipped to [0, 10] s (inf = 10) with a 95 % t interval,
     and the difference in collision rate.
     """
-    from scipy import stats as sps
-
     if "planner" not in table.columns:
         return pd.DataFrame()
     _check_by(table, by)
@@ -184,15 +197,10 @@ def paired_comparison(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
             c = (g[("collided", other)] - g[("collided", first)]).dropna().to_numpy()
             n = len(d)
             mean = float(d.mean()) if n else np.nan
-            if n >= 2:
-                sd = float(d.std(ddof=1))
-                half = float(sps.t.ppf(0.975, n - 1)) * sd / math.sqrt(n)
-            else:
-                half = np.nan
+            lo, hi = t_interval(d)
             row = dict(zip(group_cols, key, strict=True))
             row.update({"planner": other, "vs": first, "pairs": n,
-                        "d_min_ttc_s": mean, "d_min_ttc_lo": mean - half,
-                        "d_min_ttc_hi": mean + half,
+                        "d_min_ttc_s": mean, "d_min_ttc_lo": lo, "d_min_ttc_hi": hi,
                         "d_collision_rate": float(c.mean()) if len(c) else np.nan})  # fmt: skip
             rows.append(row)
     result = pd.DataFrame(rows)

@@ -189,8 +189,9 @@ def load_study(path: Path) -> Study:
     end = defaults["end"]
     if "end" in st:
         end = _number(path, "study.end", st["end"])
-        if end <= 0:
-            raise _err(path, f"study.end = {end:g}: expected a time > 0 s")
+    if end is not None and not (math.isfinite(end) and end > 0):  # or the base scenario's
+        where = "study.end" if "end" in st else "the base scenario's end"
+        raise _err(path, f"{where} = {end:g}: expected a finite time > 0 s")
 
     raw = data.get("sweep", {})
     if not isinstance(raw, dict):

@@ -6,10 +6,16 @@ before every SUMO step with the TraCI api (monkeypatched; no test-only code in t
 Teleports are SUMO's own: a short ``time-to-teleport`` behind a stopped car.
 """
 
+import fcntl
 import json
+import os
+import pty
+import re
 import signal
+import struct
 import subprocess
 import sys
+import termios
 from pathlib import Path
 
 import numpy as np
@@ -86,23 +92,50 @@ def assert_consistent(summary, traj):
 # -- 1. Ctrl-C -----------------------------------------------------------------------------
 
 
+def _read_pty(fd: int, until=None) -> str:
+    """What the process wrote to the pseudo-terminal: up to ``until(text)`` or its end."""
+    text = ""
+    while until is None or not until(text):
+        try:
+            chunk = os.read(fd, 4096)
+        except OSError:  # EIO: the process closed its end
+            break
+        if not chunk:
+            break
+        text += chunk.decode(errors="replace")
+    return text
+
+
+def _last_t(text: str) -> float:
+    """[s] the simulation time the progress bar (``t = 12.3 s``) last showed."""
+    found = re.findall(r"t = +([0-9.]+) s", text)
+    return float(found[-1]) if found else -1.0
+
+
 def test_ctrl_c_exits_130_and_leaves_a_folder_marked_interrupted(tmp_path):
     out = tmp_path / "run"
+    # stderr on a pseudo-terminal: the progress bar is drawn on terminals only
+    master, slave = pty.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 120, 0, 0))  # a new pty: 0x0
     proc = subprocess.Popen(
         [sys.executable, "-m", "sumo_apf.cli", "run", NETWORKS / "straight.sumocfg",
          "--end", "1000", "--out", out],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=REPO,
+        stdout=subprocess.PIPE, stderr=slave, text=True, cwd=REPO,
         # A shell without job control starts background jobs with SIGINT ignored.
         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )  # fmt: skip
-    progress = [proc.stderr.readline(), proc.stderr.readline()]  # a line per 10 % of the route
-    last_t = float(progress[-1].split()[2])
-    assert last_t > 5.0, progress
+    os.close(slave)
+    shown = _read_pty(master, until=lambda text: _last_t(text) > 5.0)
+    last_t = _last_t(shown)
+    assert last_t > 5.0, shown
     proc.send_signal(signal.SIGINT)
-    _, rest = proc.communicate(timeout=60)
+    proc.communicate(timeout=60)
+    rest = _read_pty(master)
+    os.close(master)
     assert proc.returncode == 130
     assert "Traceback" not in rest
-    lines = [ln for ln in rest.splitlines() if not ln.startswith("t = ")]
+    last_t = max(last_t, _last_t(rest))
+    lines = [ln for ln in re.split(r"[\r\n]+", rest) if ln.strip() and "t = " not in ln]
     assert len(lines) == 1 and "interrupted" in lines[0], rest
 
     summary, traj, traffic = read_outputs(out)

@@ -3,6 +3,7 @@
 import json
 from pathlib import Path
 
+import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 import pytest
@@ -10,7 +11,14 @@ from PIL import Image
 
 from sumo_apf.cosim import TRAFFIC_COLUMNS, TRAJECTORY_COLUMNS, RunRequest, run
 from sumo_apf.errors import InputError
-from sumo_apf.plots import _load_runs, _snapshot_times, animate_run, plot_runs
+from sumo_apf.plots import (
+    _colour_map,
+    _load_runs,
+    _paths_figure,
+    _snapshot_times,
+    animate_run,
+    plot_runs,
+)
 from sumo_apf.sumo.network import read_net, route_geometry
 
 NETWORKS = Path(__file__).resolve().parent.parent / "networks"
@@ -123,6 +131,53 @@ def test_relevant_vehicles_and_snapshot_instants(tmp_path, line, monkeypatch):
     assert times[0] == 0.0 and times[-1] == 10.0
     assert np.any(np.isclose(times, 3.0)) and np.any(np.isclose(times, 6.0))  # lane change
     assert 5 <= len(times) <= 8 and np.all(np.diff(times) > 0)
+
+
+CURVE_EDGES = ["approach", "turn_in", "turn_out", "exit_a", "exit_b"]
+
+
+class _Shifted:
+    """A reference line read from ``shift`` [m] on: places a synthetic run on the bend."""
+
+    def __init__(self, line, shift: float) -> None:
+        self.line, self.shift = line, shift
+
+    def to_cartesian(self, s, d):
+        return self.line.to_cartesian(np.asarray(s) + self.shift, d)
+
+    def heading(self, s):
+        return self.line.heading(np.asarray(s) + self.shift)
+
+
+def _on_curve(folder: Path, shift: float = 1000.0) -> Path:
+    """The synthetic run at s = 1020-1220 m of the curve network (on its R 350 m bend)."""
+    curve = route_geometry(read_net(NETWORKS / "curve.net.xml"), CURVE_EDGES).line
+    _make_run(folder, _Shifted(curve, shift))
+    for name in ("trajectory.parquet", "traffic.parquet"):
+        frame = pd.read_parquet(folder / name)
+        frame["s"] += shift
+        frame.to_parquet(folder / name, index=False)
+    summary = json.loads((folder / "summary.json").read_text())
+    summary.update(sumocfg=str(NETWORKS / "curve.sumocfg"), route_edges=CURVE_EDGES)
+    (folder / "summary.json").write_text(json.dumps(summary))
+    return folder
+
+
+def test_runs_on_different_roads_each_draw_their_own_road(tmp_path, line):
+    runs = _load_runs([_make_run(tmp_path / "straight", line), _on_curve(tmp_path / "curve")],
+                      None)  # fmt: skip
+    fig = _paths_figure(runs, _colour_map(runs), _snapshot_times(runs))
+    ax_xy = fig.axes[0]
+    road = np.vstack([ln.get_xydata() for ln in ax_xy.get_lines() if ln.get_color() == "0.45"])
+    road = road[np.all(np.isfinite(road), axis=1)]
+    for r in runs:  # every point of each ego's path within a lane of a drawn road line
+        ego = r.traj[["fx", "fy"]].to_numpy()
+        gap = np.min(np.linalg.norm(ego[:, None, :] - road[None, ::4, :], axis=2), axis=1)
+        assert gap.max() < 4.5, (r.label, gap.max())
+    # and each road only where its own run was: the straight one (y ~ 98 m) not out to
+    # the curve run's s of 1000 m and more
+    assert road[road[:, 1] < 120.0, 0].max() < 1000.0
+    plt.close(fig)
 
 
 def test_bad_input_is_one_clear_error(tmp_path, line):

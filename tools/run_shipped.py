@@ -306,8 +306,9 @@ def measure(run_dir: Path, sumocfg: Path, ego: str, planner: str) -> Row:
 
 def run_one(sumocfg: Path, ego: str, out: Path, planner: str | None, end: float | None) -> Path:
     out.mkdir(parents=True, exist_ok=True)
+    # --overwrite: a re-run of the tool replaces its runs (sumo-apf refuses it otherwise)
     cmd = [sys.executable, "-c", "import sys; from sumo_apf.cli import main; sys.exit(main())",
-           "run", str(sumocfg), "--ego", ego, "--out", str(out)]  # fmt: skip
+           "run", str(sumocfg), "--ego", ego, "--out", str(out), "--overwrite"]  # fmt: skip
     if planner:
         cmd += ["--planner", planner]
     if end is not None:

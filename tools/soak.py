@@ -10,7 +10,7 @@ SEED + i, until the ego has driven ``--minutes`` simulated minutes in total (the
 of SUMO-only warm-up before each departure are not counted).
 
 Prints one line per run (seed, simulated seconds driven, how it ended, contacts, RSS),
-the RSS every ``--sample`` simulated seconds of driving (VmRSS of /proc/self/status:
+the RSS every ``--sample`` simulated seconds of driving (psutil's RSS, VmRSS on Linux:
 Python, libsumo and SUMO's traffic together), the totals, the collisions caused by the
 ego (``ego_at_fault``), and a verdict on memory flatness: the least-squares slope of the
 RSS in MB per simulated minute after ``--warmup`` minutes, over the samples taken after
@@ -30,6 +30,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import psutil
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -43,11 +44,7 @@ FLAT_SLOPE = 0.25
 
 def rss_mb() -> float:
     """[MB] resident set size of this process now."""
-    with open("/proc/self/status") as f:
-        for line in f:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1]) / 1024.0
-    raise RuntimeError("no VmRSS in /proc/self/status")
+    return psutil.Process().memory_info().rss / 2**20
 
 
 class Sampler:

@@ -1,0 +1,267 @@
+"""What a new user meets (issue 17.9): refusals are one line and exit 2, leave no folder
+of their own behind, never overwrite a run; a batch with no complete run exits 1; the
+progress display. ``cosim.run`` is faked (no SUMO) except where the refusal comes first."""
+
+from __future__ import annotations
+
+import io
+import json
+import time
+from pathlib import Path
+
+import pytest
+
+import sumo_apf.cosim as cosim
+from sumo_apf.cli import main
+from sumo_apf.errors import SimulationError
+
+NETWORKS = Path(__file__).resolve().parent.parent / "networks"
+STRAIGHT = NETWORKS / "straight.sumocfg"
+
+
+def _summary(status: str = "complete") -> dict:
+    return {"status": status, "ended_by": "end time reached", "planner": "apf",
+            "simulated_duration_s": 5.0, "distance_m": 100.0, "mean_speed_mps": 20.0,
+            "collisions": 0, "sumo_collisions": 0, "teleports": 0, "solver_failures": 0,
+            "lane_changes": 0, "peak_tracking_error_m": 0.1, "rms_tracking_error_m": 0.05,
+            "peak_lat_accel_mps2": 0.5, "real_time_factor": 3.0, "tet_s": 0.0, "tit_s2": 0.0,
+            "min_ttc_s": None, "wall_time_s": 1.0}  # fmt: skip
+
+
+@pytest.fixture
+def calls(monkeypatch):
+    """Fake cosim.run: records each request, writes a complete run like the real one."""
+    seen = []
+
+    def fake_run(request, progress=None):
+        seen.append(request)
+        cosim.prepare_out_dir(request.out_dir)
+        (request.out_dir / "summary.json").write_text(json.dumps(_summary()))
+        return _summary()
+
+    monkeypatch.setattr(cosim, "run", fake_run)
+    return seen
+
+
+def refused(capsys, argv, *fragments) -> str:
+    code = main([str(a) for a in argv])
+    err = capsys.readouterr().err
+    lines = err.strip().splitlines()
+    assert code == 2, err
+    assert len(lines) == 1 and "Traceback" not in err, err
+    for f in fragments:
+        assert f in lines[0], lines[0]
+    return lines[0]
+
+
+def _scenario(tmp_path: Path, end: str = "20.0", speed_kmh: float = 70.0) -> Path:
+    path = tmp_path / "s.toml"
+    path.write_text(f'[scenario]\nnetwork = "{STRAIGHT}"\nend = {end}\n'
+                    f"[ego]\nlane = 0\nposition = 100.0\nspeed_kmh = {speed_kmh}\n")  # fmt: skip
+    return path
+
+
+# -- --end nan / inf / negative --------------------------------------------------------------
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "-inf", "-3", "0"])
+def test_end_that_is_not_a_finite_positive_time_is_refused(tmp_path, capsys, calls, value):
+    out = tmp_path / "o"
+    refused(capsys, ["run", STRAIGHT, f"--end={value}", "--out", out], "--end", "finite time > 0")
+    assert calls == [] and not out.exists()
+
+
+def test_scenario_end_nan_is_refused(tmp_path, capsys, calls):
+    refused(capsys, ["run", _scenario(tmp_path, end="nan"), "--out", tmp_path / "o"],
+            "scenario.end", "nan")  # fmt: skip
+    assert calls == [] and not (tmp_path / "o").exists()
+
+
+def test_hazard_map_at_and_batch_timeout_nan_are_refused(tmp_path, capsys):
+    refused(capsys, ["hazard-map", STRAIGHT, "--at=nan"], "--at")
+    refused(capsys, ["batch", tmp_path / "x.toml", "--out", tmp_path / "b", "--timeout=inf"],
+            "--timeout")  # fmt: skip
+
+
+# -- a refused run leaves no folder of its own ---------------------------------------------
+
+
+def _refusing(monkeypatch, extra_file: str | None = None):
+    """cosim.run as when the ego never departs: the folder is made, then the run refused."""
+
+    def fake_run(request, progress=None):
+        cosim.prepare_out_dir(request.out_dir)
+        if extra_file:
+            (request.out_dir / extra_file).write_text("<ssm/>")
+        raise SimulationError(f"{request.sumocfg}: ego 'ghost' never departed")
+
+    monkeypatch.setattr(cosim, "run", fake_run)
+
+
+def test_refused_run_removes_the_folders_it_created(tmp_path, capsys, monkeypatch):
+    _refusing(monkeypatch)
+    out = tmp_path / "new" / "deeper" / "o"
+    refused(capsys, ["run", STRAIGHT, "--out", out], "never departed")
+    assert not (tmp_path / "new").exists() and tmp_path.is_dir()
+
+
+def test_refused_scenario_run_removes_its_generated_files(tmp_path, capsys, monkeypatch):
+    _refusing(monkeypatch)
+    out = tmp_path / "o"
+    refused(capsys, ["run", _scenario(tmp_path), "--out", out], "never departed")
+    assert not out.exists()
+
+
+def test_scenario_refused_while_writing_its_files_leaves_no_folder(tmp_path, capsys, calls):
+    """The real path: write_sumo_files makes out/scenario/, then refuses the speed."""
+    out = tmp_path / "o"
+    refused(capsys, ["run", _scenario(tmp_path, speed_kmh=250.0), "--out", out], "speed")
+    assert calls == [] and not out.exists()
+
+
+def test_refused_run_keeps_a_folder_that_existed_or_holds_files(tmp_path, capsys, monkeypatch):
+    _refusing(monkeypatch)
+    before = tmp_path / "before"
+    before.mkdir()
+    refused(capsys, ["run", STRAIGHT, "--out", before], "never departed")
+    assert before.is_dir()
+    (before / "notes.txt").write_text("mine")
+    refused(capsys, ["run", _scenario(tmp_path), "--out", before], "never departed")
+    assert (before / "notes.txt").read_text() == "mine"
+    assert not (before / "scenario").exists()  # the files this run generated do go
+    (before / "scenario").mkdir()
+    (before / "scenario" / "old.rou.xml").write_text("<routes/>")
+    refused(capsys, ["run", _scenario(tmp_path), "--out", before], "never departed")
+    assert (before / "scenario" / "old.rou.xml").is_file()  # not this run's folder: kept
+    _refusing(monkeypatch, extra_file="ssm.xml")  # something besides the scenario files
+    wrote = tmp_path / "wrote"
+    refused(capsys, ["run", STRAIGHT, "--out", wrote], "never departed")
+    assert (wrote / "ssm.xml").is_file()
+
+
+# -- --out holding a run -------------------------------------------------------------------
+
+
+def test_out_holding_a_run_is_refused_unless_overwrite(tmp_path, capsys, calls):
+    out = tmp_path / "o"
+    out.mkdir()
+    (out / "summary.json").write_text('{"status": "complete", "mine": true}')
+    refused(capsys, ["run", STRAIGHT, "--out", out], str(out), "--overwrite")
+    refused(capsys, ["run", _scenario(tmp_path), "--out", out], "--overwrite")
+    assert calls == [] and json.loads((out / "summary.json").read_text())["mine"]
+    assert not (out / "scenario").exists()
+    assert main(["run", str(STRAIGHT), "--out", str(out), "--overwrite"]) == 0
+    assert len(calls) == 1 and "mine" not in json.loads((out / "summary.json").read_text())
+
+
+# -- --gui without a display ----------------------------------------------------------------
+
+
+def test_gui_without_a_display_fails_at_once(tmp_path, capsys, calls, monkeypatch):
+    monkeypatch.setattr("sys.platform", "linux")
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    t0 = time.perf_counter()
+    refused(capsys, ["run", STRAIGHT, "--gui", "--out", tmp_path / "o"], "--gui", "DISPLAY")
+    assert time.perf_counter() - t0 < 5.0
+    assert calls == [] and not (tmp_path / "o").exists()
+    monkeypatch.setenv("WAYLAND_DISPLAY", "wayland-0")
+    assert main(["run", str(STRAIGHT), "--gui", "--out", str(tmp_path / "o")]) == 0
+    assert calls[0].gui
+
+
+# -- a batch none of whose runs completed ---------------------------------------------------
+
+
+def _in_process_batch(monkeypatch, fake_run):
+    """Runs the batch's runs in this process (the spawned workers would not see fakes)."""
+    import sumo_apf.batch as batch
+
+    def run_local(specs, out_root, workers, timeout, on_row):
+        for spec in specs:
+            on_row(batch.execute_run(spec, out_root))
+
+    monkeypatch.setattr(batch, "run_local", run_local)
+    monkeypatch.setattr(cosim, "run", fake_run)
+
+
+def _study(tmp_path: Path) -> Path:
+    path = tmp_path / "tiny.toml"
+    path.write_text(f'[study]\nname = "tiny"\nbase = "{STRAIGHT}"\nend = 5.0\n'
+                    '[sweep]\nseed = [1, 2, 3]\nplanner = ["sumo"]\n')  # fmt: skip
+    return path
+
+
+def test_batch_whose_runs_all_fail_exits_1_with_one_line(tmp_path, capsys, monkeypatch):
+    def never_departs(request, progress=None):
+        raise SimulationError(f"{request.sumocfg}: ego 'ego' never departed")
+
+    _in_process_batch(monkeypatch, never_departs)
+    code = main(["batch", str(_study(tmp_path)), "--out", str(tmp_path / "b")])
+    out, err = capsys.readouterr()
+    assert code == 1
+    assert "3 runs: 0 complete, 3 failed" in out
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("sumo-apf: batch failed: none of the 3 runs")
+    assert "never departed" in lines[0] and "runs.parquet" in lines[0]
+
+
+def test_batch_with_one_complete_run_exits_0(tmp_path, capsys, monkeypatch):
+    def second_completes(request, progress=None):
+        if request.seed != 2:
+            raise SimulationError("SUMO refused to start")
+        (request.out_dir / "summary.json").write_text(json.dumps(_summary()))
+        return _summary()
+
+    _in_process_batch(monkeypatch, second_completes)
+    assert main(["batch", str(_study(tmp_path)), "--out", str(tmp_path / "b")]) == 0
+    assert "1 complete, 2 failed" in capsys.readouterr().out
+
+
+# -- one progress display -------------------------------------------------------------------
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_run_progress_is_a_bar_on_a_terminal_only():
+    from sumo_apf.progress import RunProgress
+
+    for stream, quiet, shown in ((_Terminal(), False, True), (_Terminal(), True, False),
+                                 (io.StringIO(), False, False)):  # fmt: skip
+        p = RunProgress("straight", quiet=quiet, stream=stream)
+        for k in range(11):
+            p(0.5 * k, 100.0 * k, 1000.0)
+        p.close()
+        text = stream.getvalue()
+        assert bool(text) == shown
+        if shown:  # the last state is drawn on close: all of the route, at t = 5 s
+            last = text.strip().split("\r")[-1]
+            assert "straight: 100%" in last and "1000/1000 m" in last and "t = 5.0 s" in last
+
+
+def test_batch_progress_is_the_same_bar():
+    from sumo_apf.batch import BatchProgress
+
+    stream = _Terminal()
+    bar = BatchProgress(5, 2, "tiny", stream=stream)
+    bar.update({"status": "complete"})
+    bar.update({"status": "failed"})
+    bar.close()
+    last = stream.getvalue().strip().split("\r")[-1]
+    assert "tiny:  80%" in last and "4/5 runs" in last and "2 skipped, 1 failed" in last
+    quiet = _Terminal()
+    BatchProgress(5, 0, "tiny", quiet=True, stream=quiet).close()
+    assert quiet.getvalue() == ""
+
+
+def test_run_gets_the_progress_display(tmp_path, monkeypatch):
+    from sumo_apf.progress import RunProgress
+
+    got = []
+    monkeypatch.setattr(cosim, "run", lambda request, progress=None: got.append(progress)
+                        or _summary())  # fmt: skip
+    assert main(["run", str(STRAIGHT), "--out", str(tmp_path / "o"), "--quiet"]) == 0
+    assert isinstance(got[0], RunProgress) and got[0].quiet

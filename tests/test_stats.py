@@ -1,0 +1,68 @@
+"""The intervals of ``sumo-apf stats`` (scipy's) hold the values of the hand-written ones."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from sumo_apf.stats import paired_comparison, t_interval, wilson
+
+
+@pytest.mark.parametrize(
+    ("k", "n", "lo", "hi"),
+    [
+        # the Wilson score formula at z = 1.959963984540054, as stats.wilson computed it before
+        (3, 10, 0.10779126740630099, 0.6032218525388546),
+        (1, 4, 0.04558726080970055, 0.6993581574175981),
+        (0, 10, 0.0, 0.2775327998628892),
+        (0, 4, 0.0, 0.4898908364545973),
+        (10, 10, 0.7224672001371107, 1.0),
+        (5, 7, 0.35893445183261935, 0.9177810759959433),
+    ],
+)
+def test_wilson_interval_known_values(k, n, lo, hi):
+    assert wilson(k, n) == pytest.approx((lo, hi), abs=1e-12)
+
+
+def test_wilson_3_of_10_textbook_value():
+    lo, hi = wilson(3, 10)
+    assert (round(lo, 4), round(hi, 4)) == (0.1078, 0.6032)
+
+
+def test_wilson_interval_of_no_runs_is_nan():
+    assert all(math.isnan(v) for v in wilson(0, 0))
+
+
+def test_t_interval_known_values():
+    d = np.array([-1.0, -7.0, 6.0, -0.5])
+    half = 3.182446305284263 * np.std(d, ddof=1) / 2  # t_{0.975, 3} s / sqrt(n)
+    assert t_interval(d) == pytest.approx((d.mean() - half, d.mean() + half), abs=1e-9)
+    # all pairs equal: the point itself (scipy's zero-variance warning is silenced)
+    with np.errstate(all="raise"):
+        assert t_interval(np.array([1.5, 1.5, 1.5])) == pytest.approx((1.5, 1.5))
+    assert all(math.isnan(v) for v in t_interval(np.array([2.0])))
+
+
+def test_paired_comparison_interval_and_equal_pairs():
+    rows = []
+    for seed, (a, b) in enumerate(((2.0, 1.0), (np.nan, 3.0), (4.0, np.nan), (1.0, 0.5)), 1):
+        for planner, ttc in (("apf", a), ("sumo", b)):
+            rows.append({"run_id": f"{planner}{seed}", "seed": seed, "scale": 1.0,
+                         "planner": planner, "status": "complete", "reason": "",
+                         "collisions": 0.0, "min_ttc_s": ttc})  # fmt: skip
+    for seed in (1, 2, 3):  # another demand where both planners always agree
+        for planner in ("apf", "sumo"):
+            rows.append({**rows[0], "run_id": f"{planner}x{seed}", "seed": seed, "scale": 2.0,
+                         "planner": planner, "min_ttc_s": 5.0})  # fmt: skip
+    p = paired_comparison(pd.DataFrame(rows), ["planner", "scale"])
+    one = p.loc[(1.0, "sumo")]
+    d = np.array([-1.0, -7.0, 6.0, -0.5])  # clipped at 10 s: never closing = 10
+    half = 3.182446305284263 * np.std(d, ddof=1) / 2
+    assert one["pairs"] == 4 and one["d_min_ttc_s"] == pytest.approx(-0.625)
+    assert one["d_min_ttc_lo"] == pytest.approx(-0.625 - half, abs=1e-9)
+    assert one["d_min_ttc_hi"] == pytest.approx(-0.625 + half, abs=1e-9)
+    same = p.loc[(2.0, "sumo")]
+    assert (same["d_min_ttc_lo"], same["d_min_ttc_hi"]) == (0.0, 0.0)
