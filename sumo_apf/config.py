@@ -274,6 +274,9 @@ class RoadParams:
     lane_end_margin: float = 1.0  # [m] the lane-end wall stands this far before the end (Apollo)
     # [-] share of vehicle.max_steer_rate a bend's entry may need at the planned speed
     steer_rate_share: float = 0.5
+    # [-] the reference line bends at most this share of the car's tightest turn
+    # (tan(max_steer) / wheelbase) where the smoothing box allows: room to correct errors
+    steer_curvature_share: float = 0.75
     amber_decel: float = 3.0  # [m/s^2] an amber light is a stop line if this stops the ego
     stop_line_margin: float = 1.0  # [m] a red light's wall stands this far before the line
     # [s] within speed x this x the changes needed of its end, the ego never changes away
@@ -418,7 +421,8 @@ def _validate(cfg: SimConfig) -> None:
         "ego": ("perception_range", "lane_keep_preview"),
         "emergency": ("trigger_decel", "release_decel", "stop_speed"),
         "road": ("speed_limit_factor", "max_lateral_accel", "anticipation_decel",
-                 "lane_change_time", "amber_decel", "steer_rate_share"),
+                 "lane_change_time", "amber_decel", "steer_rate_share",
+                 "steer_curvature_share"),
         "outcome": ("off_road_lane_share", "side_slip_limit", "speed_floor"),
     }
     for section, names in positive.items():

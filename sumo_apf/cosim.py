@@ -29,6 +29,7 @@ from sumo_apf.geometry.footprint import corners, overlaps
 from sumo_apf.outcome import FAILURE_ENDINGS, OutcomeMonitor
 from sumo_apf.planning.baseline import StandardPlanner
 from sumo_apf.planning.lane_keep import LaneKeepPlanner
+from sumo_apf.planning.road_speed import steerable_curvature
 from sumo_apf.planning.strategy import ApfPlanner
 from sumo_apf.recorder import ColumnLog, write_json, write_parquet
 from sumo_apf.scenario import ObstacleSpec, SpeedScripts
@@ -179,7 +180,10 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
         cfg = dataclasses.replace(cfg, vehicle=sized_like(cfg.vehicle, vtype, request.ego_id))
         bridge.vehicle = cfg.vehicle
         _check_route_ahead(request, cfg, bridge)
-        route = route_geometry(net, list(api.vehicle.getRoute(request.ego_id)), vtype.vclass)
+        route = route_geometry(
+            net, list(api.vehicle.getRoute(request.ego_id)), vtype.vclass,
+            steerable_curvature(cfg.vehicle, cfg.road),
+        )  # fmt: skip
         if request.planner != "sumo":  # SUMO's own ego keeps its own speed limits
             check_speed(f"{request.sumocfg}: ego.desired_speed", cfg.ego.desired_speed,
                         route.speed_limit, cfg.ego.speed_limit_margin)  # fmt: skip
@@ -199,6 +203,7 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
             "route_edges": list(route.edge_ids),
             "route_length_m": line.length,
             "ego_vehicle": vtype.summary(cfg.vehicle),
+            "reference_max_curvature_1pm": steerable_curvature(cfg.vehicle, cfg.road),
         }
         outcome = OutcomeMonitor(cfg.outcome, cfg.vehicle, check_control=request.planner != "sumo")
         clock = time.perf_counter

@@ -40,8 +40,11 @@ def load_run(run_dir: Path) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
 
 
 def run_geometry(summary: dict) -> RouteGeometry:
+    """The run's own reference line and lanes (the s and d of its logs are on it)."""
     net = read_net(read_sumocfg(Path(summary["sumocfg"])).net_file)
-    return route_geometry(net, summary["route_edges"])
+    vclass = summary.get("ego_vehicle", {}).get("vclass", "passenger")
+    kappa = summary.get("reference_max_curvature_1pm", np.inf)
+    return route_geometry(net, summary["route_edges"], vclass, kappa)
 
 
 def hazard_map(run_dir: Path, cfg: SimConfig, out: Path, ahead: float = 150.0) -> Path:

@@ -17,6 +17,8 @@ it allows and the braking for it starts early enough.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from sumo_apf.config import RoadParams, VehicleParams
@@ -25,6 +27,11 @@ from sumo_apf.geometry.refline import ReferenceLine
 
 _SPACING = 1.0  # [m] grid of the profile: finer than any curve that matters to a car
 _CURVATURE_WINDOW = 5  # [-] grid points: the cap uses the peak curvature within +-this
+
+
+def steerable_curvature(vehicle: VehicleParams, params: RoadParams) -> float:
+    """[1/m] the tightest curvature a path is built with: a share of the car's turn."""
+    return params.steer_curvature_share * math.tan(vehicle.max_steer) / vehicle.wheelbase
 
 
 class RoadSpeed:
