@@ -33,8 +33,7 @@ _DAQP_STATUS = {
     -4: "MaxIterations", -5: "NonConvex", -6: "OverdeterminedWarmStart", -7: "MaxTime",
 }  # fmt: skip
 _DAQP_INF = 1e30  # DAQP's "no bound"
-_DAQP_EQUALITY = 5  # sense flags: active (1) + immutable (4)
-_DAQP_ACTIVE = 1
+_DAQP_ACTIVE = 1  # sense flag of a row in the initial (warm-start) active set
 _SINGULAR_PIVOT = 1e-12  # [-] |pivot| / max |pivot| of an elimination block this small: singular
 
 
@@ -208,10 +207,11 @@ class DaqpQp:
     change): with x_e the columns ``eliminate`` (default the first n_eq, e.g. the
     states of an MPC, E_e invertible) and u the others, x = T u + S b_eq. DAQP then
     solves the dense QP in u: H = T'PT (rebuilt when P changes), f = T'(P S b_eq + q),
-    rows A_in T u <= b_in - A_in S b_eq. Each solve starts from the previous one's
-    active set; a failed warm start is retried cold, and anything but success goes to
-    a clarabel solver of the same sparse problem (``settings``), built at the first
-    failure and updated in place after that (``fallback=False``: DAQP's own answer).
+    rows A_in T u <= b_in - A_in S b_eq, all-zero rows (switched off) left out. Each
+    solve is one DAQP setup + solve started from the previous one's active set; a
+    failed warm start is retried cold, and anything but success goes to a clarabel
+    solver of the same sparse problem (``settings``), built at the first failure and
+    updated in place after that (``fallback=False``: DAQP's own answer).
     """
 
     solver = "daqp"
@@ -245,12 +245,10 @@ class DaqpQp:
         self._eq = _RowMap(self._A, 0, self.n_eq)
         self._P_perm = _symmetric_map(self._P)
         self._condense()
-        self._model = daqp.Model()
-        self._model.settings = {"iter_limit": int(iter_limit)}
+        self._iter_limit = int(iter_limit)
         m_in = self.m - self.n_eq
         self._blower = np.full(m_in, -_DAQP_INF)
         self._sense = np.zeros(m_in, dtype=np.int32)
-        self._ready = False  # the model has been set up
         self._warm = False  # self._sense holds the last solve's active set
 
     @property
@@ -275,12 +273,12 @@ class DaqpQp:
         self._load(P_data, A_data)
         q, b = np.asarray(q, float), np.asarray(b, float)
         shift = self._S @ b[: self.n_eq] if self.n_eq else None
-        H, A_c = self._matrices()  # first: the vectors use the new matrices
+        self._matrices()  # first: the vectors use the new matrices
         f, b_c = self._vectors(q, b, shift)
-        flag, u, iters, lam = self._daqp(H, A_c, f, b_c)
+        flag, u, iters, lam = self._daqp(f, b_c)
         if flag < 0 and self._warm:  # a stale active set can be inconsistent: cold start
             self._warm = False
-            flag, u, retry, lam = self._daqp(None, None, f, b_c)
+            flag, u, retry, lam = self._daqp(f, b_c)
             iters += retry
         if flag < 0:
             self._warm = False
@@ -296,11 +294,12 @@ class DaqpQp:
     # ---------------------------------------------------------------- internals
 
     def _load(self, P_data: np.ndarray | None, A_data: np.ndarray | None) -> None:
-        """Take new numbers; mark what the condensed problem must rebuild."""
-        if P_data is not None:
+        """Take new numbers; mark what the condensed problem must rebuild (callers
+        often pass unchanged numbers: a comparison is cheaper than a rebuild)."""
+        if P_data is not None and not np.array_equal(P_data, self._P_data):
             self._P_data = np.array(P_data, dtype=float)
             self._H = None
-        if A_data is not None:
+        if A_data is not None and not np.array_equal(A_data, self._A_data):
             A_data = np.array(A_data, dtype=float)
             eq = self._eq.perm
             changed = not np.array_equal(A_data[eq], self._A_data[eq])
@@ -328,18 +327,17 @@ class DaqpQp:
         S[self._elim] = inv
         self._T, self._S = T, S
 
-    def _matrices(self) -> tuple[np.ndarray | None, np.ndarray | None]:
-        """(H, A_c) of the condensed problem, each None if unchanged since the last solve."""
-        H = A_c = None
+    def _matrices(self) -> None:
+        """Rebuild H and the non-zero rows of A_c (a zero row, 0 <= b, is switched off:
+        DAQP's setup would still pay for it) where their numbers changed."""
         if self._H is None:
             P = self._P_perm.fill(self._P_data)
-            H = P.toarray() if self._T is None else self._T.T @ (P @ self._T)
-            self._H = H
+            self._H = P.toarray() if self._T is None else self._T.T @ (P @ self._T)
         if self._Ac is None:
             A_in = self._in.fill(self._A_data)
             A_c = A_in.toarray() if self._T is None else np.asarray(A_in @ self._T)
-            self._Ac = A_c
-        return H, A_c
+            self._used = np.any(A_c != 0.0, axis=1)
+            self._Ac = np.ascontiguousarray(A_c[self._used])
 
     def _vectors(
         self, q: np.ndarray, b: np.ndarray, shift: np.ndarray | None
@@ -351,21 +349,19 @@ class DaqpQp:
         A_in = self._in.matrix
         return self._T.T @ (P @ shift + q), b[self.n_eq :] - A_in @ shift
 
-    def _daqp(
-        self, H: np.ndarray | None, A_c: np.ndarray | None, f: np.ndarray, upper: np.ndarray
-    ) -> tuple[int, np.ndarray, int, np.ndarray]:
-        """(exit flag, u, iterations, multipliers) of one DAQP solve; H and A_c are
-        passed only when they changed since the model last saw them."""
-        sense = self._sense if self._warm else np.zeros_like(self._sense)
-        if not self._ready:
-            flag, _ = self._model.setup(self._H, f, self._Ac, upper, self._blower, sense)
-            if flag < 0:  # e.g. H not positive definite: the model stays unusable
-                return int(flag), np.full(self._keep.size, np.nan), 0, self._blower
-            self._ready = True
-        else:
-            self._model.update(H=H, f=f, A=A_c, bupper=upper, sense=sense)
-        u, _, flag, info = self._model.solve()
-        return int(flag), np.asarray(u, float), int(info["iterations"]), np.asarray(info["lam"])
+    def _daqp(self, f: np.ndarray, upper: np.ndarray) -> tuple[int, np.ndarray, int, np.ndarray]:
+        """(exit flag, u, iterations, multipliers of every row) of one DAQP solve, warm
+        started from ``self._sense`` if ``self._warm``. One setup + solve per call:
+        DAQP's own in-place update of A costs more than a fresh setup here."""
+        used = self._used
+        lam = np.zeros(used.size)
+        if np.any(upper[~used] < 0.0):  # a switched-off row that cannot hold: 0 <= b < 0
+            return -1, np.full(self._H.shape[0], np.nan), 0, lam
+        sense = self._sense[used] if self._warm else np.zeros(self._Ac.shape[0], np.int32)
+        u, _, flag, info = daqp.solve(self._H, f, self._Ac, upper[used], self._blower[used],
+                                      sense, iter_limit=self._iter_limit)  # fmt: skip
+        lam[used] = info["lam"]
+        return int(flag), np.asarray(u, float), int(info["iterations"]), lam
 
     def _fall_back(
         self, q: np.ndarray, b: np.ndarray, flag: int, iterations: int, t0: float

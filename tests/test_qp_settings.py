@@ -28,6 +28,7 @@ import scipy.sparse as sp
 
 from sumo_apf.config import QpParams, SpeedPlanParams, default_config, with_overrides
 from sumo_apf.control import mpc
+from sumo_apf.control.mpc import LateralProblem
 from sumo_apf.errors import ConfigError
 from sumo_apf.planning import speed
 from sumo_apf.qp import DaqpQp, PersistentQp, RowBlocks, default_settings, make_qp
@@ -146,7 +147,30 @@ def test_a_failed_daqp_solve_falls_back_to_clarabel(owner):
         if res.ok:
             obj = _objective(P_k, q[k], res.x)
             assert abs(obj - sol.obj_val) <= TOLERANCE * max(1.0, abs(sol.obj_val)), (owner, k)
-    assert fell_back > 0
+    # the recorded lateral MPC problems are all unconstrained at the optimum: DAQP
+    # needs no iteration beyond the first, so a limit cannot fail them (see below)
+    assert fell_back > 0 or owner == "LateralMpc"
+
+
+def test_a_failed_daqp_tick_of_the_mpc_is_solved_by_clarabel(monkeypatch):
+    from sumo_apf import qp
+
+    cfg = default_config()
+    problem = LateralProblem(
+        15.0, 0.1, 0.02, 0.01, 0.3, 0.01, np.linspace(0.0, 1.5, cfg.mpc.horizon),
+        np.zeros(cfg.mpc.horizon),
+    )  # fmt: skip
+    expected = mpc.LateralMpc(cfg.vehicle, cfg.mpc, 0.02).step(problem)
+    assert expected.solver == "daqp" and not expected.qp_fallback
+    failing = mpc.LateralMpc(cfg.vehicle, cfg.mpc, 0.02)
+    n = failing.n_ctrl + 1
+    monkeypatch.setattr(
+        qp.daqp, "solve", lambda *a, **k: (np.zeros(n), 0.0, -4, {"iterations": 1, "lam": 0})
+    )
+    cmd = failing.step(problem)
+    assert cmd.ok and cmd.qp_fallback and cmd.solver == "clarabel"
+    assert failing.qp_fallbacks == 1 and failing.failures == 0
+    assert cmd.steer == pytest.approx(expected.steer, abs=1e-6)
 
 
 def test_a_non_convex_problem_goes_to_clarabel_and_is_reported():

@@ -4,7 +4,7 @@
     python tools/bench.py --scenarios s1 s3 --repeats 5
     python tools/bench.py --no-dense --source /tmp/base   # another checkout (before/after)
     python tools/bench.py --no-dense --scenarios s1 --scaling   # + 10 / 50 / 200 vehicles
-    python tools/bench.py --scenarios --no-dense --qp-floor    # clarabel alone, recorded QPs
+    python tools/bench.py --scenarios --no-dense --qp-floor    # QP solvers alone, recorded QPs
 
 Each configuration runs ``--repeats`` times with the APF planner and as often with
 ``--planner sumo`` (SUMO alone drives the ego: the floor), each run in its own
@@ -169,21 +169,20 @@ def scaling(counts=(10, 50, 200), cycles: int = 200) -> dict[int, dict]:
 
 
 def qp_floor(repeats: int = 5) -> dict[str, dict]:
-    """[ms] clarabel alone on the project's recorded QPs (tests/data/qps_*.npz), with
-    each owner's settings in a solver updated in place: update + solve, and solve.
+    """[ms] each solver alone on the project's recorded QPs (tests/data/qps_*.npz): one
+    persistent solver per owner and solver (``qp.make_qp``, the owner's clarabel
+    settings), fed the recorded data as in a run; median update + solve (for DAQP with
+    the elimination of the equalities and any clarabel fallback), and DAQP's fallbacks.
 
     Per simulated second the ego solves 1 / controller_dt MPCs and 1 / planner_dt speed
     QPs (the car-following MPC, or the lane-change QP during a change), so these times
     bound the real-time factor whatever the Python around them costs.
     """
-    import time
-
-    import clarabel  # noqa: F401  (the solver measured)
     import scipy.sparse as sp
 
     from sumo_apf.control import mpc
     from sumo_apf.planning import speed
-    from sumo_apf.qp import PersistentQp
+    from sumo_apf.qp import SOLVERS, make_qp
 
     settings = {"LateralMpc": mpc.solver_settings, "CarFollowingMpc": speed.solver_settings,
                 "LaneChangeSpeedPlanner": speed.solver_settings}  # fmt: skip
@@ -193,20 +192,18 @@ def qp_floor(repeats: int = 5) -> dict[str, dict]:
         shape_P, shape_A = tuple(z["shape_P"]), tuple(z["shape_A"])
         P = sp.csc_matrix((z["P_built"], z["P_indices"], z["P_indptr"]), shape=shape_P)
         A = sp.csc_matrix((z["A_built"], z["A_indices"], z["A_indptr"]), shape=shape_A)
-        qp = PersistentQp(P, A, n_eq=int(z["n_eq"]), settings=make())
-        both, solve = [], []
-        for _ in range(repeats):
-            for k in range(len(z["q"])):
-                t0 = time.perf_counter()
-                qp._solver.update(q=z["q"][k], b=z["b"][k], P=z["P_data"][k], A=z["A_data"][k])
-                t1 = time.perf_counter()
-                qp._solver.solve()
-                t2 = time.perf_counter()
-                both.append(t2 - t0)
-                solve.append(t2 - t1)
-        out[owner] = {"update_solve_ms": 1e3 * float(np.median(both)),
-                      "solve_ms": 1e3 * float(np.median(solve)), "n": shape_P[0],
-                      "m": shape_A[0]}  # fmt: skip
+        row = {"n": shape_P[0], "m": shape_A[0]}
+        for solver in SOLVERS:
+            qp = make_qp(solver, P, A, int(z["n_eq"]), make())
+            times, fallbacks = [], 0
+            for _ in range(repeats):
+                for k in range(len(z["q"])):
+                    res = qp.solve(z["q"][k], z["b"][k], z["P_data"][k], z["A_data"][k])
+                    times.append(res.solve_time)
+                    fallbacks += res.fallback
+            row[f"{solver}_ms"] = 1e3 * float(np.median(times))
+            row[f"{solver}_fallbacks"] = fallbacks / repeats
+        out[owner] = row
     return out
 
 
@@ -250,7 +247,7 @@ def main(argv=None) -> int:
                     help="also time perception + one planning cycle with 10 / 50 / 200 "
                     "synthetic vehicles (in process)")  # fmt: skip
     ap.add_argument("--qp-floor", action="store_true",
-                    help="also time clarabel alone on the recorded QPs (tests/data)")  # fmt: skip
+                    help="also time each QP solver alone on the recorded QPs")  # fmt: skip
     ap.add_argument("--json", type=Path, default=None, help="write the medians here")
     args = ap.parse_args(argv)
 
@@ -277,14 +274,16 @@ def main(argv=None) -> int:
 
         timing = TimingParams()
         floor = qp_floor()
-        print("clarabel alone on the recorded QPs [ms] (median update+solve, solve), size n x m")
+        print("each solver alone on the recorded QPs [ms] (median update + solve), n x m")
         for owner, row in floor.items():
-            print(f"  {owner:24s} {row['update_solve_ms']:.3f}, {row['solve_ms']:.3f}   "
-                  f"{row['n']} x {row['m']}")  # fmt: skip
-        per_s = (floor["LateralMpc"]["update_solve_ms"] / timing.controller_dt
-                 + floor["CarFollowingMpc"]["update_solve_ms"] / timing.planner_dt)  # fmt: skip
-        print(f"  QPs alone per simulated second: {per_s:.1f} ms -> at most "
-              f"{1e3 / per_s:.0f}x real time before SUMO and any Python")  # fmt: skip
+            print(f"  {owner:24s} daqp {row['daqp_ms']:.3f} "
+                  f"({row['daqp_fallbacks']:.0f} fallbacks), clarabel "
+                  f"{row['clarabel_ms']:.3f}   {row['n']} x {row['m']}")  # fmt: skip
+        for solver in ("daqp", "clarabel"):
+            per_s = (floor["LateralMpc"][f"{solver}_ms"] / timing.controller_dt
+                     + floor["CarFollowingMpc"][f"{solver}_ms"] / timing.planner_dt)  # fmt: skip
+            print(f"  {solver}: QPs alone per simulated second {per_s:.1f} ms -> at most "
+                  f"{1e3 / per_s:.0f}x real time before SUMO and any Python")  # fmt: skip
     if args.json:
         args.json.write_text(json.dumps({"machine": machine(), "results": results}, indent=2))
     return 0

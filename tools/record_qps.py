@@ -4,9 +4,10 @@
 
 Runs S1 and S3 with the paper's planner and keeps solves of each persistent QP (at
 most ``--keep``, evenly spaced) by the class that owns it (the lateral MPC, the
-car-following MPC, the lane-change speed QP): pattern, P and A data, q and b. Re-run
-it whenever a QP's formulation changes; the test then checks the tuned clarabel
-settings against the defaults on the new set.
+car-following MPC, the lane-change speed QP), whichever solver (``qp.ClarabelQp`` or
+``qp.DaqpQp``) it runs on: the sparse pattern, P and A data, q and b. Re-run it
+whenever a QP's formulation changes; the test then checks the tuned clarabel settings
+against the defaults, and DAQP against clarabel, on the new set.
 """
 
 from __future__ import annotations
@@ -39,24 +40,33 @@ def main() -> None:
     built: dict[int, tuple] = {}  # the P and A data each solver was built with
     seen: dict[str, int] = defaultdict(int)
     kept: dict[str, list] = defaultdict(list)
-    init, solve = qp.PersistentQp.__init__, qp.PersistentQp.solve
+    classes = (qp.ClarabelQp, qp.DaqpQp)
+    originals = {cls: (cls.__init__, cls.solve) for cls in classes}
+    current: dict[int, tuple] = {}  # the P and A data each solver holds now
 
-    def recording_init(self, *a, **kw):
-        init(self, *a, **kw)
-        built[id(self)] = (self.P_pattern.data.copy(), self.A_pattern.data.copy())
-        caller = sys._getframe(1)  # the object (or function) building this QP
-        owner = caller.f_locals.get("self")
-        owners[id(self)] = type(owner).__name__ if owner is not None else caller.f_code.co_name
+    def recording(cls):
+        init, solve = originals[cls]
 
-    def recording_solve(self, q, b, P_data=None, A_data=None):
-        name = owners[id(self)]
-        P = self.P_pattern.data if P_data is None else P_data
-        A = self.A_pattern.data if A_data is None else A_data
-        kept[name].append((self, np.array(P), np.array(A), np.array(q), np.array(b)))
-        seen[name] += 1
-        return solve(self, q, b, P_data, A_data)
+        def recording_init(self, *a, **kw):
+            init(self, *a, **kw)
+            built[id(self)] = (self.P_pattern.data.copy(), self.A_pattern.data.copy())
+            current[id(self)] = built[id(self)]
+            owners[id(self)] = _owner(sys._getframe(1))
 
-    qp.PersistentQp.__init__, qp.PersistentQp.solve = recording_init, recording_solve
+        def recording_solve(self, q, b, P_data=None, A_data=None):
+            name = owners[id(self)]
+            P, A = current[id(self)]
+            P = P if P_data is None else np.array(P_data)
+            A = A if A_data is None else np.array(A_data)
+            current[id(self)] = (P, A)
+            kept[name].append((self, P, A, np.array(q), np.array(b)))
+            seen[name] += 1
+            return solve(self, q, b, P_data, A_data)
+
+        return recording_init, recording_solve
+
+    for cls in classes:
+        cls.__init__, cls.solve = recording(cls)
     with tempfile.TemporaryDirectory() as tmp:
         for name in SCENARIOS:
             sc = load_scenario(ROOT / "scenarios" / f"{name}.toml")
@@ -82,7 +92,15 @@ def main() -> None:
             P_data=np.stack([r[1] for r in rows]), A_data=np.stack([r[2] for r in rows]),
             q=np.stack([r[3] for r in rows]), b=np.stack([r[4] for r in rows]),
         )  # fmt: skip
-        print(f"{path.relative_to(ROOT)}: {len(rows)} QPs of {seen[name]} solves")
+        print(f"{path}: {len(rows)} QPs of {seen[name]} solves")
+
+
+def _owner(frame) -> str:
+    """The class (or function) outside sumo_apf/qp.py that builds a QP."""
+    while frame is not None and frame.f_code.co_filename == qp.__file__:
+        frame = frame.f_back
+    owner = frame.f_locals.get("self")
+    return type(owner).__name__ if owner is not None else frame.f_code.co_name
 
 
 if __name__ == "__main__":
