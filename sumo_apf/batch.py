@@ -139,9 +139,10 @@ def _execute(spec: RunSpec, folder: Path) -> tuple[str, str, dict | None]:
         sumocfg = write_scaled_sumocfg(sumocfg, spec.scale, folder / "sumo", spec.ego_id)
         if spec.overrides:
             cfg = with_overrides(cfg, spec.overrides)
+        own_speed = base.suffix != ".toml" and "ego.desired_speed" not in spec.overrides
         request = RunRequest(sumocfg=sumocfg, out_dir=folder, ego_id=spec.ego_id,
                              end=spec.end, seed=spec.seed, planner=spec.planner, config=cfg,
-                             scripted=scripted)  # fmt: skip
+                             scripted=scripted, desired_speed_from_sumo=own_speed)  # fmt: skip
         with _StderrTo(folder / "sumo.log"):
             summary = run(request)
     except Exception as exc:  # noqa: BLE001 - every failure is recorded, the batch goes on

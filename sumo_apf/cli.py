@@ -107,6 +107,7 @@ def build_request(args: argparse.Namespace, end: float | None = None, loaded=Non
         gui=args.gui,
         planner=args.planner or "apf",
         config=default_config(),
+        desired_speed_from_sumo=True,
         ssm=getattr(args, "ssm", False),
     )
 

@@ -85,6 +85,10 @@ class RunRequest:
     config: SimConfig = field(default_factory=default_config)
     scripted: tuple[ObstacleSpec, ...] = ()  # obstacles whose speed a scenario scripts
     ssm: bool = False  # attach SUMO's SSM device to the ego and add its minima
+    # The ego aims for its SUMO vehicle's own desired speed (the route's fastest lane limit
+    # x its speedFactor, within its vType's maxSpeed) and takes its speedFactor on every
+    # lane's limit; False: ego.desired_speed and road.speed_limit_factor as configured.
+    desired_speed_from_sumo: bool = False
 
 
 ProgressFn = Callable[[float, float, float], None]  # (t [s], s [m], route length [m])
@@ -184,6 +188,8 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
             net, list(api.vehicle.getRoute(request.ego_id)), vtype.vclass,
             steerable_curvature(cfg.vehicle, cfg.road),
         )  # fmt: skip
+        if request.desired_speed_from_sumo:
+            cfg = _own_speed(cfg, bridge.own_speed(route.speed_limit))
         if request.planner != "sumo":  # SUMO's own ego keeps its own speed limits
             check_speed(f"{request.sumocfg}: ego.desired_speed", cfg.ego.desired_speed,
                         route.speed_limit, cfg.ego.speed_limit_margin)  # fmt: skip
@@ -204,6 +210,8 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
             "route_length_m": line.length,
             "ego_vehicle": vtype.summary(cfg.vehicle),
             "reference_max_curvature_1pm": steerable_curvature(cfg.vehicle, cfg.road),
+            "desired_speed_mps": cfg.ego.desired_speed,
+            "desired_speed_from": "SUMO vehicle" if request.desired_speed_from_sumo else "config",
         }
         outcome = OutcomeMonitor(cfg.outcome, cfg.vehicle, check_control=request.planner != "sumo")
         clock = time.perf_counter
@@ -300,6 +308,15 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
         summary.update(read_ssm(request.out_dir / SSM_FILE))
         write_json(request.out_dir / "summary.json", metrics.json_safe(summary))
     return summary
+
+
+def _own_speed(cfg: SimConfig, own: tuple[float, float]) -> SimConfig:
+    desired, factor = own
+    return dataclasses.replace(
+        cfg,
+        ego=dataclasses.replace(cfg.ego, desired_speed=desired),
+        road=dataclasses.replace(cfg.road, speed_limit_factor=factor),
+    )
 
 
 def _road_state(ego, layout, s: float, d: float) -> tuple[float, ...]:

@@ -161,6 +161,14 @@ class SumoBridge:
             out.append((f"{tls}:{index}", front_s + float(distance), str(state)))
         return tuple(out)
 
+    def own_speed(self, route_limit: float) -> tuple[float, float]:
+        """([m/s] desired speed, [-] speed factor) of the ego as SUMO would drive it: its
+        speedFactor times the route's fastest limit, within its vType's maxSpeed."""
+        veh = self.api.vehicle
+        factor = float(veh.getSpeedFactor(self.ego_id))
+        limit = route_limit if route_limit > 0 else math.inf
+        return min(float(veh.getMaxSpeed(self.ego_id)), limit * factor), factor
+
     def ego_vtype(self) -> SumoVType:
         veh = self.api.vehicle
         return SumoVType(

@@ -317,7 +317,8 @@ def route_geometry(
             stretches.append(CorridorLane(lane.getID(), k, a * _pos_scale(lane, a), s))
         if i + 1 < len(edges):
             stretches += _junction_stretches(net, line, edges, index, i, hi, residual)
-            stretches += _feeder_stretches(net, edges, index, i + 1, stretches, set(ids))
+    for i in range(1, len(edges)):  # after every route lane's stretch is known
+        stretches += _feeder_stretches(net, edges, index, i, stretches, set(ids))
     _bridge_junctions(C, W, V)
     E = _route_ends(grid, C, stops, line.length)
     sections = _sections(grid, C, W, V, E, [ids[i] for i in edge_of_row])
@@ -361,7 +362,7 @@ def _feeder_stretches(net, edges, index, i, known, route_ids) -> list[CorridorLa
         if target is None:
             continue
         for edge in lane.getEdge().getIncoming():
-            if edge.getID() in route_ids:
+            if edge.getID() in route_ids or edge.getFunction() == "internal":
                 continue
             for src in edge.getLanes():
                 for c in src.getOutgoing():
