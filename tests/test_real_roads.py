@@ -140,3 +140,22 @@ def test_projection_keeps_s_continuous_over_two_laps_of_a_ring():
     # plain (global) projection finds the other lap for much of it: the warm start matters
     s_global, _ = line.to_frenet(x, y)
     assert np.max(np.abs(s_global - s_true)) > 100.0
+
+
+def test_the_ego_takes_its_sumo_vehicles_size_on_the_configured_axles():
+    from sumo_apf.config import VehicleParams
+    from sumo_apf.errors import InputError
+    from sumo_apf.sumo.bridge import SumoVType, sized_like
+
+    car = VehicleParams()
+    truck = sized_like(car, SumoVType("truck", "passenger", 12.0, 2.5), "ego")
+    assert (truck.length, truck.width) == (12.0, 2.5)
+    assert (truck.lf, truck.lr) == (car.lf, car.lr)
+    rear = truck.length - truck.front_overhang - car.lf - car.lr
+    rear_car = car.length - car.front_overhang - car.lf - car.lr
+    # the extra length is shared between the overhangs: the axles stay centred
+    assert truck.front_overhang - car.front_overhang == pytest.approx(rear - rear_car)
+    small = sized_like(car, SumoVType("mini", "passenger", 3.2, 1.6), "ego")
+    assert small.front_overhang >= 0 and small.cg_to_front < small.length
+    with pytest.raises(InputError, match="wheelbase"):
+        sized_like(car, SumoVType("toy", "passenger", 2.5, 1.0), "ego")

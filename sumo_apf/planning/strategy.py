@@ -223,8 +223,14 @@ class ApfPlanner:
         speed = self._change_speed(ego, traffic, change.path, change.target_lane)
         if not speed.ok:
             # The gap closed mid-change: keep the path, follow whoever is nearest ahead.
-            leaders = [self.leader(ego, traffic, lane)
-                       for lane in (change.from_lane, change.target_lane)]  # fmt: skip
+            # The old lane's leader only while the ego's footprint is still in that lane
+            # (a lane-end wall beside an ego that has crossed would hold it stopped).
+            lanes = [change.target_lane]
+            c_from = float(self.lane_centre(np.array([ego.s]), change.from_lane)[0])
+            w_from = float(self.layout.width(ego.s, change.from_lane))
+            if abs(ego.d - c_from) < 0.5 * (w_from + self.cfg.vehicle.width):
+                lanes.append(change.from_lane)
+            leaders = [self.leader(ego, traffic, lane) for lane in lanes]
             leaders = [ld for ld in leaders if ld is not None]
             nearest = min(leaders, key=lambda ld: ld.gap) if leaders else None
             speed = self._follow_speed(ego, nearest)

@@ -68,15 +68,17 @@ class SumoVType:
 
 def sized_like(vehicle: VehicleParams, vtype: SumoVType, ego_id: str) -> VehicleParams:
     """The configured plant with the SUMO vehicle's length and width (the ego is the
-    vehicle SUMO's traffic sees). A body too short for the plant's wheelbase and front
-    overhang keeps the wheelbase and shares what is left between the overhangs."""
+    vehicle SUMO's traffic sees). The body's change of length is shared between the two
+    overhangs (the axles stay where the plant has them, centred in a longer or shorter
+    body); a body too short for the wheelbase is refused."""
     wheelbase = vehicle.lf + vehicle.lr
     if vtype.length <= wheelbase:
         raise InputError(
             f"ego '{ego_id}': SUMO length {vtype.length:.2f} m is not longer than the plant's "
             f"wheelbase {wheelbase:.2f} m (vehicle.lf + vehicle.lr)"
         )
-    overhang = min(vehicle.front_overhang, 0.5 * (vtype.length - wheelbase))
+    overhang = vehicle.front_overhang + 0.5 * (vtype.length - vehicle.length)
+    overhang = min(max(overhang, 0.0), vtype.length - wheelbase)
     return dataclasses.replace(
         vehicle, length=vtype.length, width=vtype.width, front_overhang=overhang
     )
