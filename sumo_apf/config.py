@@ -278,6 +278,10 @@ class RoadParams:
     # (tan(max_steer) / wheelbase) where the smoothing box allows: room to correct errors
     steer_curvature_share: float = 0.75
     amber_decel: float = 3.0  # [m/s^2] an amber light is a stop line if this stops the ego
+    # [s] time gap kept ahead of and behind the ego in a merge the road forces (the lane
+    # ends): merging drivers accept 0.5-1 s; eq 10's 1.5 s both ways fits no dense flow
+    merge_time_headway: float = 0.7
+    merge_standstill: float = 2.0  # [m] ... plus this (SUMO's minGap is 2.5 m)
     stop_line_margin: float = 1.0  # [m] a red light's wall stands this far before the line
     # [s] within speed x this x the changes needed of its end, the ego never changes away
     # from the lanes the route needs (SUMO's LC2013 urgency scale)
@@ -306,6 +310,14 @@ class MetricsParams:
     ttc_threshold: float = 3.0  # [s] TTC* of TET/TIT: the usual upper value (1.5-3 s in SSM use)
     ttc_2d_horizon: float = 10.0  # [s] 2-D constant-velocity TTC look-ahead; later = none (inf),
     # constant velocity says nothing useful about road traffic more than ~10 s ahead
+    # [s] TTC threshold of SUMO's SSM device (``--ssm``): it logs an encounter only below
+    # its thresholds; 0 = ttc_2d_horizon, so every encounter within our horizon is logged
+    ssm_ttc_threshold: float = 0.0
+
+    @property
+    def ssm_ttc(self) -> float:
+        """[s] the TTC threshold handed to SUMO's SSM device."""
+        return self.ssm_ttc_threshold if self.ssm_ttc_threshold > 0 else self.ttc_2d_horizon
 
 
 @dataclass(frozen=True)
@@ -337,6 +349,43 @@ class OutcomeParams:
 
 
 @dataclass(frozen=True)
+class PerceptionParams:
+    """What the planner perceives of SUMO's traffic (``sumo_apf/sensing.py``, tracked by
+    ``sumo_apf/tracking.py``). Not the paper's: it assumes perfect, instant perception,
+    which is the default here (every option off: the planner gets SUMO's truth). The
+    detection range stays ``ego.perception_range``.
+    """
+
+    position_sigma: float = 0.0  # [m] Gaussian noise on x and on y (each axis, world frame)
+    speed_sigma: float = 0.0  # [m/s] Gaussian noise on the speed
+    heading_sigma: float = 0.0  # [rad] Gaussian noise on the heading
+    # [s] 0: white noise (independent each SUMO step); > 0: first-order Gauss-Markov
+    # noise per vehicle and channel with this correlation time (same standard deviation)
+    correlation_time: float = 0.0
+    latency: float = 0.0  # [s] the planner sees the world this late (whole SUMO steps, up)
+    miss_probability: float = 0.0  # [-] chance a vehicle goes undetected in a SUMO step
+    field_of_view: float = 2.0 * math.pi  # [rad] full angle about the ego's heading; 2 pi: all
+    occlusion: bool = False  # a nearer vehicle's footprint on the line of sight hides one
+
+    @property
+    def all_round(self) -> bool:
+        """The field of view is the full circle (up to 1e-4 rad)."""
+        return self.field_of_view >= 2.0 * math.pi - _FULL_CIRCLE_TOLERANCE
+
+    @property
+    def enabled(self) -> bool:
+        """Any option on: the planner gets perceived, tracked states, not SUMO's truth."""
+        return (
+            self.position_sigma > 0 or self.speed_sigma > 0 or self.heading_sigma > 0
+            or self.latency > 0 or self.miss_probability > 0 or not self.all_round
+            or self.occlusion
+        )  # fmt: skip
+
+
+_FULL_CIRCLE_TOLERANCE = 1e-4  # [rad] a field of view this close to 2 pi is all round
+
+
+@dataclass(frozen=True)
 class SimConfig:
     vehicle: VehicleParams = field(default_factory=VehicleParams)
     plant: PlantParams = field(default_factory=PlantParams)
@@ -350,6 +399,7 @@ class SimConfig:
     emergency: EmergencyParams = field(default_factory=EmergencyParams)
     metrics: MetricsParams = field(default_factory=MetricsParams)
     outcome: OutcomeParams = field(default_factory=OutcomeParams)
+    perception: PerceptionParams = field(default_factory=PerceptionParams)
     baseline: BaselineParams = field(default_factory=BaselineParams)
     qp: QpParams = field(default_factory=QpParams)
     timing: TimingParams = field(default_factory=TimingParams)
@@ -453,7 +503,21 @@ def _validate(cfg: SimConfig) -> None:
         )
     if cfg.plant.kinematic_blend_high <= cfg.plant.kinematic_blend_low:
         raise ConfigError("plant.kinematic_blend_high must exceed plant.kinematic_blend_low")
+    _validate_perception(cfg.perception)
     periods_in_plant_steps(cfg.timing, cfg.timing.plant_dt)  # SUMO's step is checked at run
+
+
+def _validate_perception(p: PerceptionParams) -> None:
+    """Sigmas, latency and correlation time >= 0 are checked with every value above."""
+    if not p.miss_probability < 1:
+        raise ConfigError(
+            f"perception.miss_probability = {p.miss_probability}: expected 0 <= value < 1"
+        )
+    if not 0 < p.field_of_view <= 2.0 * math.pi + _FULL_CIRCLE_TOLERANCE:
+        raise ConfigError(
+            f"perception.field_of_view = {p.field_of_view}: expected 0 < value <= 2 pi "
+            "(6.2832) rad"
+        )
 
 
 def with_overrides(cfg: SimConfig, overrides: dict[str, Any]) -> SimConfig:
@@ -473,6 +537,11 @@ def with_overrides(cfg: SimConfig, overrides: dict[str, Any]) -> SimConfig:
         if isinstance(current, str):
             if not isinstance(value, str):
                 raise ConfigError(f"{path} = {value!r}: expected a string")
+            sections.setdefault(section, {})[name] = value
+            continue
+        if isinstance(current, bool):
+            if not isinstance(value, bool):
+                raise ConfigError(f"{path} = {value!r}: expected true or false")
             sections.setdefault(section, {})[name] = value
             continue
         if isinstance(value, bool) or not isinstance(value, int | float):

@@ -83,6 +83,9 @@ class OtherVehicles:
     speed: np.ndarray  # [m/s]
     accel: np.ndarray  # [m/s^2]
     length: np.ndarray | None = None  # [m]
+    # True: the ego ends up behind it; None: whoever is ahead now (rel_s >= 0). A merge
+    # may choose to let a vehicle that is behind now pass first.
+    stay_behind: np.ndarray | None = None
 
     @classmethod
     def none(cls) -> OtherVehicles:
@@ -278,6 +281,9 @@ class LaneChangeSpeedPlanner:
         path_curvature: np.ndarray,
         others: OtherVehicles | None = None,
         v_max: float | None = None,
+        enter_s: float = 0.0,
+        gap: tuple[float, float] | None = None,
+        v_target: float | None = None,
     ) -> SpeedPlan:
         """Speed profile along the path; ``ok=False`` means "do not change lane now".
 
@@ -286,6 +292,11 @@ class LaneChangeSpeedPlanner:
         path_curvature [1/m]: the path, whose end S_p = path_s[-1] is the constraint
         horizon; kappa beyond it is held.
         v_max [m/s]: speed cap (default ``params.max_speed``).
+        enter_s [m]: the safety rows hold from where the nominal profile reaches this
+        along the path (where the ego's footprint enters the target lane); 0, the paper's:
+        over the whole change.
+        gap: (time headway [s], standstill distance [m]) of S_e; None: eq 10's t_h, d_0.
+        v_target [m/s]: the speed eq 17's cost holds to; None: v0 (the paper's).
         """
         others = others if others is not None else OtherVehicles.none()
         try:
@@ -300,6 +311,8 @@ class LaneChangeSpeedPlanner:
                 length = np.full(rel_s.size, self.vehicle.length)
             else:
                 length = np.asarray(others.length, dtype=float).ravel()
+            behind = rel_s >= 0.0 if others.stay_behind is None else others.stay_behind
+            behind = np.asarray(behind, dtype=bool).ravel()
         except (TypeError, ValueError):
             return _failed(self.t, "BadInput", 0.0)
         if not _finite(v0, a0, path_s, kappa, rel_s, speed, accel, length, cap):
@@ -307,7 +320,7 @@ class LaneChangeSpeedPlanner:
         if (
             path_s.size < 1
             or kappa.shape != path_s.shape
-            or not (speed.size == accel.size == length.size == rel_s.size)
+            or not (speed.size == accel.size == length.size == rel_s.size == behind.size)
             or np.any(np.diff(path_s) < 0)
         ):
             return _failed(self.t, "BadShape", 0.0)
@@ -337,14 +350,18 @@ class LaneChangeSpeedPlanner:
 
         # ---- q and the parts of b that do not depend on eq 16
         q = self._q.copy()
-        q[self._q_v] = -2.0 * p.lc_weight_speed * v0
+        q[self._q_v] = -2.0 * p.lc_weight_speed * (v0 if v_target is None else v_target)
         q[self._ia] = -2.0 * p.lc_weight_jerk * a0
         rows = self._rows
         b = self._b.copy()
         b[rows["dynamics"]][:2] = self._A_d @ np.array([0.0, v0])  # x_1 = A_d x_0 + B_d a_0
         v_cap = np.maximum(cap, v0 + self.a_min * tk)
 
-        A_data, b_safe = self._safety(v0, rel_s, speed, accel, length, active)
+        safe = active & (s_bar >= enter_s - 1e-9)
+        if enter_s <= 0.0:
+            safe[0] = True
+        t_h, d_0 = gap if gap is not None else (self.apf.time_headway, self.apf.standstill_distance)
+        A_data, b_safe = self._safety(v0, rel_s, speed, accel, length, safe, behind, t_h, d_0)
         b[rows["safety"]] = b_safe
 
         # ---- eq 16 on windows around the nominal, then around the plan's own positions
@@ -379,15 +396,18 @@ class LaneChangeSpeedPlanner:
         accel: np.ndarray,
         length: np.ndarray,
         active: np.ndarray,
+        ahead: np.ndarray,
+        t_h: float,
+        d_0: float,
     ) -> tuple[np.ndarray, np.ndarray]:
-        """(A data, b of the safety rows) for these vehicles (eqs 18-19, linearised)."""
+        """(A data, b of the safety rows) for these vehicles (eqs 18-19, linearised);
+        ``ahead``: the vehicles the ego stays behind."""
         n, cap = self.n, self.capacity
         veh = self.vehicle
-        ahead = rel_s >= 0.0
         # [m] S_e = S_d (eq 10) of whoever follows: the ego behind a vehicle ahead, the
         # other vehicle behind the ego (a parked car behind needs no 30 m gap).
         follower_speed = np.where(ahead, v0, np.maximum(speed, 0.0))[:, None]
-        s_e = self.apf.time_headway * follower_speed + self.apf.standstill_distance
+        s_e = t_h * follower_speed + d_0
         # the measured acceleration only where it makes the vehicle more dangerous
         a_eff = np.where(ahead, np.minimum(accel, 0.0), np.maximum(accel, 0.0))
         disp, _ = predict_constant_accel(speed, a_eff, self.t[1:])

@@ -57,6 +57,10 @@ class _Change:
     from_lane: int
     target_lane: int
     target_id: str
+    let_pass: tuple[str, ...] = ()  # target-lane followers the ego merges behind
+
+
+_MAX_LET_PASS = 3  # [-] a forced merge tries the gaps behind up to this many followers
 
 
 class ApfPlanner:
@@ -65,6 +69,11 @@ class ApfPlanner:
         self.line = line
         self.layout = layout
         self.road = RoadSpeed(line, layout, cfg.road, cfg.vehicle)
+        # a forced merge may match the flow up to the lanes' own limits
+        plain = dataclasses.replace(cfg.road, speed_limit_factor=1.0)
+        self.road_limit = (
+            self.road if plain == cfg.road else RoadSpeed(line, layout, plain, cfg.vehicle)
+        )
         self.lane_change_speed = LaneChangeSpeedPlanner(
             cfg.speed, cfg.vehicle, cfg.apf, cfg.longitudinal
         )
@@ -140,10 +149,13 @@ class ApfPlanner:
                 if path is None:
                     continue
                 t0 = time.perf_counter()
-                speed = self._change_speed(ego, traffic, path, target_lane)
+                if is_wall(leader.id):
+                    speed, let_pass = self._merge_speed(ego, traffic, path, target_lane)
+                else:
+                    speed, let_pass = self._change_speed(ego, traffic, path, target_lane), ()
                 speed_time += time.perf_counter() - t0
                 if speed.ok:
-                    self.change = _Change(path, self.lane, target_lane, leader.id)
+                    self.change = _Change(path, self.lane, target_lane, leader.id, let_pass)
                     self.settling = None
                     info = PlanInfo(path_time, speed_time, speed.status)
                     return self._reference(ego, path, target_lane, speed, "change", leader.id, info)
@@ -199,10 +211,43 @@ class ApfPlanner:
         path = plan_path(field, ego.s, ego.d, self.cfg.vehicle, slope, bend)
         return path if path.ok else None
 
-    def _change_speed(self, ego, traffic, path: GdmPath, target_lane: int) -> SpeedPlan:
+    def _merge_speed(self, ego, traffic, path: GdmPath, lane: int) -> tuple[SpeedPlan, tuple]:
+        """A merge the road forces (the lane ends): the gap ahead of every follower first,
+        as the paper's QP chooses it; then the gaps behind the nearest followers, which
+        the ego lets pass with the safety rows holding only once it enters the lane.
+        Its S_e is a merging driver's (``road.merge_time_headway``), not eq 10's car-
+        following gap: a 2 s-headway flow has no gap of 1.5 s ahead and 1.5 s behind; and
+        it may speed up to the lane's limit to match the flow it joins."""
+        speed = self._change_speed(ego, traffic, path, lane, merge=True)
+        if speed.ok:
+            return speed, ()
+        sel = np.flatnonzero((traffic.lane == lane) & (traffic.s < ego.s))
+        followers = [traffic.ids[i] for i in sel[np.argsort(-traffic.s[sel])]]
+        enter = self._entry(ego.s, path, lane)
+        for k in range(1, min(len(followers), _MAX_LET_PASS) + 1):
+            let_pass = tuple(followers[:k])
+            speed = self._change_speed(ego, traffic, path, lane, let_pass, enter, merge=True)
+            if speed.ok:
+                return speed, let_pass
+        return speed, ()
+
+    def _entry(self, s: float, path: GdmPath, lane: int) -> float:
+        """[m] from s to where the path's footprint enters ``lane`` (0 if it never does)."""
+        c = self.lane_centre(path.s, lane)
+        reach = 0.5 * (self.layout.width(path.s, lane) + self.cfg.vehicle.width)
+        inside = (np.abs(path.d - c) < reach) & (path.s >= s)
+        return float(path.s[int(np.argmax(inside))] - s) if inside.any() else 0.0
+
+    def _change_speed(
+        self, ego, traffic, path: GdmPath, target_lane: int, let_pass: tuple = (),
+        enter: float = 0.0, merge: bool = False,
+    ) -> SpeedPlan:  # fmt: skip
         sel = traffic.lane == target_lane
+        rel_s = traffic.s[sel] - ego.s
+        ids = [v for v, keep in zip(traffic.ids, sel, strict=True) if keep]
+        behind = (rel_s >= 0.0) | np.array([v in let_pass for v in ids], dtype=bool)
         others = OtherVehicles(
-            traffic.s[sel] - ego.s, traffic.speed[sel], traffic.accel[sel], traffic.length[sel]
+            rel_s, traffic.speed[sel], traffic.accel[sel], traffic.length[sel], behind
         )
         # The safety constraints hold while the change lasts (the paper's N_p = S_p / v):
         # up to where the path reaches the target centre, not along its settling tail.
@@ -212,15 +257,30 @@ class ApfPlanner:
         end = int(np.argmax(arrived)) + 1 if arrived.any() else len(path.s)
         end = max(end, 2)
         curvature = path.curvature(self.line.curvature(path.s))[:end]
+        v_max = self.road.desired(ego.s, target_lane, self.cfg.ego.desired_speed)
+        v_target = None
+        if merge:  # a merging driver matches the flow it joins, up to the lane's limit
+            v_max = max(v_max, float(self.layout.speed_limit(ego.s, target_lane)))
+            near = np.abs(rel_s) < self.cfg.strategy.target_horizon
+            v_target = (
+                min(float(np.median(traffic.speed[sel][near])), v_max) if near.any() else None
+            )
         return self.lane_change_speed.plan(
-            ego.speed, ego.accel, path.s[:end] - ego.s, curvature, others,
-            self.road.desired(ego.s, target_lane, self.cfg.ego.desired_speed),
+            ego.speed, ego.accel, path.s[:end] - ego.s, curvature, others, v_max,
+            enter if let_pass else 0.0,
+            (self.cfg.road.merge_time_headway, self.cfg.road.merge_standstill) if merge else None,
+            v_target,
         )  # fmt: skip
 
     def _continue_change(self, ego: EgoObservation, traffic: Neighbours) -> ReferenceTrajectory:
         change = self.change
         t0 = time.perf_counter()
-        speed = self._change_speed(ego, traffic, change.path, change.target_lane)
+        # while letting followers pass, the safety rows hold once the ego enters the lane
+        enter = self._entry(ego.s, change.path, change.target_lane) if change.let_pass else 0.0
+        speed = self._change_speed(
+            ego, traffic, change.path, change.target_lane, change.let_pass, enter,
+            merge=is_wall(change.target_id),
+        )  # fmt: skip
         if not speed.ok:
             # The gap closed mid-change: keep the path, follow whoever is nearest ahead.
             # The old lane's leader only while the ego's footprint is still in that lane
@@ -270,7 +330,8 @@ class ApfPlanner:
         ref = ReferenceTrajectory.from_frenet(
             self.line, s, d, v, mode, target_id, info, target_lane
         )
+        road = self.road_limit if mode == "change" and is_wall(target_id) else self.road
         limit = np.minimum(
-            anti_slip_speed(ref.curvature, self.cfg.vehicle.friction), self.road.cap(s, lane)
+            anti_slip_speed(ref.curvature, self.cfg.vehicle.friction), road.cap(s, lane)
         )
         return dataclasses.replace(ref, speed=np.minimum(ref.speed, limit))
