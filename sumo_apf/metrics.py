@@ -40,6 +40,10 @@ key                        unit   definition
 ``distance_m``             m      last tick's ``s`` minus the first's (along the reference line)
 ``path_length_m``          m      length of the CG's polyline, sum of ``|(dx, dy)|``
 ``lane_changes``           --     ticks where ``lane`` differs from the previous tick's
+``lane_change_events``     --     per change episode: times, lanes, target, speeds, peak
+                                  lateral acceleration / jerk, longitudinal jerk, and the
+                                  smallest gaps it left ahead of and behind it in the
+                                  target lane (bumper to bumper) while it lasted
 ``lane_change_episodes``   --     completed runs of ``mode == "change"`` (followed by another
                                   mode; a run cut off by the end of the log does not count)
 =========================  =====  ==========================================================
@@ -363,6 +367,36 @@ def _leader(nb: NeighbourTicks, lane_of_tick: np.ndarray, centre_s: np.ndarray, 
     return nearest_per_tick(nb.tick, mask, rear, n), rear
 
 
+def _follower_gap(nb: NeighbourTicks, lanes, centre_s, rear_s, n: int) -> np.ndarray:
+    """[m] per tick: from the nearest vehicle behind in ``lanes`` (front bumper) to the
+    ego's rear bumper; inf if none (lane -1: no target lane that tick)."""
+    front = nb.s + 0.5 * nb.length
+    mask = (nb.lane == lanes[nb.tick]) & (nb.lane >= 0) & (nb.s < centre_s[nb.tick])
+    pair = nearest_per_tick(nb.tick, mask, -front, n)
+    out = np.full(n, np.inf)
+    has = pair >= 0
+    out[has] = rear_s[has] - front[pair[has]]
+    return out
+
+
+def _episode(a, b, t, lane, target, speed, lat_accel, lat_jerk, long_jerk, gap_ahead,
+             gap_behind, trajectory) -> dict:  # fmt: skip
+    """What one lane change (ticks a..b) was like: its smoothness and the gaps it left
+    in the target lane, ahead and behind, while it lasted."""
+    sl = slice(a, b + 1)
+    tid = trajectory["target_id"].iloc[a] if "target_id" in trajectory else ""
+    return {
+        "t_start_s": float(t[a]), "t_end_s": float(t[b]), "from_lane": int(lane[a]),
+        "to_lane": int(target[a]), "target_id": str(tid),
+        "speed_start_mps": float(speed[a]), "speed_end_mps": float(speed[b]),
+        "peak_lat_accel_mps2": float(np.max(np.abs(lat_accel[sl]))),
+        "peak_lat_jerk_mps3": float(np.max(np.abs(lat_jerk[sl]))),
+        "peak_long_jerk_mps3": float(np.max(np.abs(long_jerk[sl]))),
+        "min_gap_ahead_m": float(np.min(gap_ahead[sl])),
+        "min_gap_behind_m": float(np.min(gap_behind[sl])),
+    }  # fmt: skip
+
+
 def compute(
     trajectory: pd.DataFrame,
     traffic: pd.DataFrame,
@@ -405,7 +439,7 @@ def compute(
     if "plan_target_lane" in trajectory:  # the planner's own word, where it gives one
         planned = trajectory["plan_target_lane"].to_numpy()
         target = np.where(is_change & (planned >= 0), planned, target)
-    t_lead, _, _, ttc_target, _, _ = to_leader(target)
+    t_lead, gap_target, _, ttc_target, _, _ = to_leader(target)
     ttc_min = np.minimum(ttc, ttc_target)
     tet, tit = exposure(ttc_min, dt, params.ttc_threshold)
 
@@ -437,6 +471,25 @@ def compute(
         return float(np.min(a)) if len(a) else math.inf
 
     episodes = change_episodes(is_change)
+    rear_s = s - (vehicle.length - vehicle.cg_to_front)
+    gap_behind = _follower_gap(nb, target, centre_s, rear_s, n)
+    figures = [
+        _episode(
+            a,
+            b,
+            t,
+            lane,
+            target,
+            speed,
+            lat_accel,
+            lat_jerk,
+            long_jerk,
+            gap_target,
+            gap_behind,
+            trajectory,
+        )  # fmt: skip
+        for a, b in episodes
+    ]
     summary = {
         "ttc_threshold_s": float(params.ttc_threshold),
         "ttc_2d_horizon_s": float(params.ttc_2d_horizon),
@@ -461,6 +514,7 @@ def compute(
         "path_length_m": float(np.sum(np.hypot(np.diff(x), np.diff(y)))),
         "lane_changes": int(np.count_nonzero(np.diff(lane))),
         "lane_change_episodes": sum(1 for _, b in episodes if b < n - 1),
+        "lane_change_events": figures,
     }
     per_tick = pd.DataFrame(
         {

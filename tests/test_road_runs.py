@@ -1,0 +1,58 @@
+"""What the road asks, in SUMO: a merge from an acceleration lane into 1800 veh/h, an exit
+reached from the left lane, red lights stopped at (the test roads of tests/data/roads)."""
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from sumo_apf.cosim import RunRequest, run
+
+ROADS = Path(__file__).parent / "data" / "roads"
+pytestmark = pytest.mark.sumo
+
+
+def _run(tmp_path, cfg: str, ego: str = "ego"):
+    out = tmp_path / "out"
+    summary = run(RunRequest(sumocfg=ROADS / cfg, out_dir=out, ego_id=ego,
+                             desired_speed_from_sumo=True))  # fmt: skip
+    return summary, pd.read_parquet(out / "trajectory.parquet")
+
+
+def _completed_without_fault(summary):
+    assert summary["status"] == "complete" and summary["route_completed"], summary["ended_by"]
+    assert not [e for e in summary["collision_events"] if e["ego_at_fault"]]
+
+
+def test_on_ramp_merges_at_the_flows_speed_before_the_acceleration_lane_ends(tmp_path):
+    summary, traj = _run(tmp_path, "accel_lane_exit/accel_lane.sumocfg")
+    _completed_without_fault(summary)
+    merges = [e for e in summary["lane_change_events"] if e["target_id"].startswith("lane-end")]
+    assert len(merges) == 1
+    merge = merges[0]
+    # it sped up toward the main flow (~25 m/s) rather than braking behind the lane end
+    assert merge["speed_end_mps"] > merge["speed_start_mps"] > 15.0
+    assert merge["peak_lat_accel_mps2"] < 2.5
+    assert merge["min_gap_behind_m"] > 5.0 and merge["min_gap_ahead_m"] > 5.0
+    assert traj["speed"].min() > 15.0  # never held up
+    assert summary["emergency_brakings"] == 0
+
+
+def test_exit_is_reached_from_the_left_lane(tmp_path):
+    summary, traj = _run(tmp_path, "accel_lane_exit/exit.sumocfg")
+    _completed_without_fault(summary)
+    assert summary["route_edges"][-1] == "off"
+    lanes = traj["lane"].to_numpy()
+    assert lanes[0] == lanes.max()  # starts in the leftmost lane
+    changes = [e for e in summary["lane_change_events"] if e["to_lane"] < e["from_lane"]]
+    assert len(changes) >= 2  # two changes right, toward the exit
+
+
+def test_red_lights_are_stop_lines(tmp_path):
+    summary, traj = _run(tmp_path, "grid_signals/grid_signals.sumocfg")
+    _completed_without_fault(summary)
+    assert summary["signals_passed"] >= 3
+    assert summary["red_lights_passed"] == 0
+    stopped = traj["speed"].to_numpy() < 0.3
+    assert np.count_nonzero(stopped) * 0.02 > 5.0  # it waited at a red
