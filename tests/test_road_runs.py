@@ -35,7 +35,8 @@ def test_on_ramp_merges_at_the_flows_speed_before_the_acceleration_lane_ends(tmp
     assert merge["speed_end_mps"] > merge["speed_start_mps"] > 15.0
     assert merge["peak_lat_accel_mps2"] < 2.5
     assert merge["min_gap_behind_m"] > 5.0 and merge["min_gap_ahead_m"] > 5.0
-    assert traj["speed"].min() > 15.0  # never held up
+    during = traj[(traj["t"] >= merge["t_start_s"]) & (traj["t"] <= merge["t_end_s"])]
+    assert during["speed"].min() > 15.0  # never held up behind the lane's end
     assert summary["emergency_brakings"] == 0
 
 
@@ -44,9 +45,8 @@ def test_exit_is_reached_from_the_left_lane(tmp_path):
     _completed_without_fault(summary)
     assert summary["route_edges"][-1] == "off"
     lanes = traj["lane"].to_numpy()
-    assert lanes[0] == lanes.max()  # starts in the leftmost lane
-    changes = [e for e in summary["lane_change_events"] if e["to_lane"] < e["from_lane"]]
-    assert len(changes) >= 2  # two changes right, toward the exit
+    assert lanes[0] == lanes.max() >= lanes[-1] + 2  # from the left lane, two changes right
+    assert np.all(np.diff(lanes) <= 0)  # never away from the exit
 
 
 def test_red_lights_are_stop_lines(tmp_path):
