@@ -49,6 +49,7 @@ from pathlib import Path
 
 import numpy as np
 
+ROUTE_END_SKIP = 5.0  # [m] of the route's start and end not measured (see measure)
 SETTLE_AFTER_CHANGE = 2.0  # [s] rows this long after a lane change ends are not measured
 RED_STATES = "ru"  # SUMO link states that forbid passing: red, red-yellow
 CHUNK = 256  # trajectory points per vectorised distance block
@@ -293,7 +294,11 @@ def measure(run_dir: Path, sumocfg: Path, ego: str, planner: str) -> Row:
         if len(traj):
             net_path = _net_file(sumocfg)
             net = sumolib.net.readNet(str(net_path), withInternal=True, withPrograms=True)
-            dev = lane_centre_deviation(net, edges, traj)
+            # The ego's CG starts behind the route's first lane (SUMO departs its front
+            # bumper there) and ends past the last one: those metres are not lane driving.
+            length = summary.get("route_length_m", np.inf)
+            inner = (traj["s"] > ROUTE_END_SKIP) & (traj["s"] < length - ROUTE_END_SKIP)
+            dev = lane_centre_deviation(net, edges, traj[inner])
             n = int(dev.size)
             if n:
                 p90, dmax = float(np.percentile(dev, 90)), float(np.max(dev))
