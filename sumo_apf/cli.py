@@ -56,6 +56,44 @@ def _positive_time(value: float | None, flag: str) -> None:
         raise InputError(f"{flag} {value}: expected a finite time > 0 s")
 
 
+def parse_sets(items: list[str] | None) -> dict:
+    """``--set KEY=VALUE`` options as dotted-path overrides; each VALUE a TOML scalar
+    (number, true / false, quoted string) or, if it is none, the bare text as a string."""
+    import tomllib
+
+    out: dict = {}
+    for item in items or ():
+        key, sep, raw = item.partition("=")
+        key, raw = key.strip(), raw.strip()
+        if not sep or not key or not raw:
+            raise InputError(f"--set {item}: expected KEY=VALUE, e.g. perception.latency=0.1")
+        try:
+            value = tomllib.loads(f"v = {raw}")["v"]
+        except tomllib.TOMLDecodeError:
+            try:
+                value = float(raw)  # what TOML does not take but Python does: .5, 5., inf
+            except ValueError:
+                value = raw
+        if isinstance(value, list | dict):
+            raise InputError(f"--set {item}: expected one value (a number, true / false "
+                             "or a string)")  # fmt: skip
+        out[key] = value
+    return out
+
+
+def _configured(base, sets: dict, where: str):
+    """``base`` with the --set overrides; one line naming the option on a bad one."""
+    from sumo_apf.config import with_overrides
+    from sumo_apf.errors import ConfigError
+
+    if not sets:
+        return base
+    try:
+        return with_overrides(base, sets)
+    except ConfigError as exc:
+        raise ConfigError(f"{where}: {exc}") from exc
+
+
 def _out_of(args: argparse.Namespace, config: Path, scenario) -> Path:
     seed = args.seed if args.seed is not None else (scenario.seed if scenario else 42)
     return Path(args.out) if args.out else _default_out(config, seed)
@@ -63,6 +101,7 @@ def _out_of(args: argparse.Namespace, config: Path, scenario) -> Path:
 
 def _load_input(args: argparse.Namespace, end: float | None):
     """(config path, scenario or None, end, out folder), checked; nothing written yet."""
+    from sumo_apf.config import default_config
     from sumo_apf.scenario import load_scenario
 
     config = Path(args.config)
@@ -73,6 +112,9 @@ def _load_input(args: argparse.Namespace, end: float | None):
     scenario = load_scenario(config) if config.suffix == ".toml" else None
     if scenario is not None and end is None:
         _positive_time(scenario.end, f"{config}: scenario.end =")  # TOML has nan and inf too
+    sets = parse_sets(getattr(args, "set", None))
+    if sets:  # refused here, before any folder is made
+        _configured(scenario.config if scenario else default_config(), sets, "--set")
     return config, scenario, end, _out_of(args, config, scenario)
 
 
@@ -86,6 +128,7 @@ def build_request(args: argparse.Namespace, end: float | None = None, loaded=Non
     from sumo_apf.scenario import write_sumo_files
 
     config, scenario, end, out = loaded if loaded is not None else _load_input(args, end)
+    sets = parse_sets(getattr(args, "set", None))
     if scenario is not None:
         return RunRequest(
             sumocfg=write_sumo_files(scenario, out / "scenario"),
@@ -94,7 +137,7 @@ def build_request(args: argparse.Namespace, end: float | None = None, loaded=Non
             seed=args.seed if args.seed is not None else scenario.seed,
             gui=args.gui,
             planner=args.planner or scenario.planner,
-            config=scenario.config,
+            config=_configured(scenario.config, sets, "--set"),
             scripted=scenario.obstacles,
             ssm=getattr(args, "ssm", False),
         )
@@ -106,8 +149,9 @@ def build_request(args: argparse.Namespace, end: float | None = None, loaded=Non
         seed=args.seed if args.seed is not None else 42,
         gui=args.gui,
         planner=args.planner or "apf",
-        config=default_config(),
-        desired_speed_from_sumo=True,
+        config=_configured(default_config(), sets, "--set"),
+        # as in a batch: a desired speed given is kept, not taken from the SUMO vehicle
+        desired_speed_from_sumo="ego.desired_speed" not in sets,
         ssm=getattr(args, "ssm", False),
     )
 
@@ -315,6 +359,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="replace the run already in --out (refused without it)")  # fmt: skip
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument(
+        "--set", action="append", metavar="KEY=VALUE",
+        help="a configuration value by dotted path, as in a scenario's [config] "
+        "(repeatable), e.g. --set perception.position_sigma=0.5",
+    )  # fmt: skip
+    p.add_argument(
         "--ssm", action="store_true",
         help="attach SUMO's SSM device to the ego (TTC, DRAC, PET) and add its minima",
     )  # fmt: skip
@@ -332,6 +381,11 @@ def build_parser() -> argparse.ArgumentParser:
     h.add_argument("--out", help="PNG file (default: <name>-hazard-<t>s.png)")
     h.add_argument("--ego", default="ego", help="id of the ego vehicle (default: ego)")
     h.add_argument("--seed", type=int, help="SUMO random seed (default: the scenario's, or 42)")
+    h.add_argument(
+        "--set", action="append", metavar="KEY=VALUE",
+        help="a configuration value by dotted path, as in a scenario's [config] "
+        "(repeatable), e.g. --set perception.position_sigma=0.5",
+    )  # fmt: skip
     h.set_defaults(func=_cmd_hazard_map)
 
     f = sub.add_parser("plot", help="draw a run's figures (several runs overlay)")

@@ -515,8 +515,7 @@ def _validate_perception(p: PerceptionParams) -> None:
         )
     if not 0 < p.field_of_view <= 2.0 * math.pi + _FULL_CIRCLE_TOLERANCE:
         raise ConfigError(
-            f"perception.field_of_view = {p.field_of_view}: expected 0 < value <= 2 pi "
-            "(6.2832) rad"
+            f"perception.field_of_view = {p.field_of_view}: expected 0 < value <= 2 pi rad"
         )
 
 

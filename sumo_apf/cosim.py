@@ -33,6 +33,7 @@ from sumo_apf.planning.road_speed import steerable_curvature
 from sumo_apf.planning.strategy import ApfPlanner
 from sumo_apf.recorder import ColumnLog, write_json, write_parquet
 from sumo_apf.scenario import ObstacleSpec, SpeedScripts
+from sumo_apf.sensing import make_perception, perception_summary, planner_view
 from sumo_apf.sumo.bridge import SumoBridge, sized_like
 from sumo_apf.sumo.network import check_speed, read_net, route_geometry
 from sumo_apf.sumo.session import SumoSession, read_sumocfg, sumo_version
@@ -167,7 +168,7 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
     info: dict = {}
 
     scripts = SpeedScripts(request.scripted)
-    ssm = ssm_options(request.ego_id, request.out_dir, cfg.metrics.ttc_threshold)
+    ssm = ssm_options(request.ego_id, request.out_dir, cfg)
     with SumoSession(sumo_cfg, request.seed, request.gui, ssm if request.ssm else ()) as session:
         api = session.api
         bridge = SumoBridge(api, request.ego_id, cfg.vehicle, cfg.ego.perception_range)
@@ -223,10 +224,12 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
         front = cfg.vehicle.cg_to_front
         signals = bridge.next_signals(s_now + front, cfg.ego.perception_range)
         passed = _SignalPasses()
+        sensing = make_perception(cfg, request.seed, line, layout)  # None: SUMO's truth
         try:
             while True:
                 c0 = clock()
-                ego.advance(traffic.on_corridor(), signals)
+                seen = planner_view(sensing, api.simulation.getTime(), pose, traffic)
+                ego.advance(seen.on_corridor(), signals)
                 c1 = clock()
                 ego.write_back(bridge)
                 scripts.apply(api, api.simulation.getTime() + sumo_cfg.step_length)
@@ -298,6 +301,7 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
             )  # fmt: skip
             summary["timing"] = _timing(stage, ego.timing, ticks, trajectory)
             summary.update(passed.summary())
+            summary.update(perception_summary(sensing))
             brake = getattr(ego, "emergency", None)
             summary["emergency_brakings"] = brake.activations if brake is not None else 0
             summary["emergency_events"] = brake.events if brake is not None else []
@@ -305,7 +309,7 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 summary["failure"] = outcome.figures()
             _write_outputs(request.out_dir, trajectory, traffic_log, summary, cfg)
     if request.ssm:  # SUMO writes its SSM file when the simulation closes
-        summary.update(read_ssm(request.out_dir / SSM_FILE))
+        summary.update(read_ssm(request.out_dir / SSM_FILE, cfg.metrics.ssm_ttc))
         write_json(request.out_dir / "summary.json", metrics.json_safe(summary))
     return summary
 

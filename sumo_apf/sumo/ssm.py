@@ -1,4 +1,12 @@
-"""SUMO's surrogate-safety-measures device (device.ssm) on the ego: options and output."""
+"""SUMO's surrogate-safety-measures device (device.ssm) on the ego: options and output.
+
+SUMO logs an encounter as a conflict only while one of its measures passes its
+threshold (TTC or PET below, DRAC above). The TTC threshold is our own TTC horizon
+(``metrics.ssm_ttc``: ``metrics.ttc_2d_horizon`` unless ``metrics.ssm_ttc_threshold``
+is set), so every encounter our metrics count within that horizon is in SSM's output
+too; a run whose minimum TTC stays above it has no SSM TTC (``sumo_ssm_min_ttc_s``
+null, with ``sumo_ssm_ttc_threshold_s`` saying why).
+"""
 
 from __future__ import annotations
 
@@ -6,16 +14,21 @@ import math
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+from sumo_apf.config import SimConfig
+
 SSM_FILE = "ssm.xml"
+_DRAC_THRESHOLD = 3.0  # [m/s^2] SUMO's default: a DRAC above this is a conflict
+_PET_THRESHOLD = 2.0  # [s] SUMO's default: a PET below this is a conflict
 
 
-def ssm_options(ego_id: str, out_dir: Path, ttc_threshold: float) -> tuple[str, ...]:
-    """SUMO options that attach the SSM device to the ego only (TTC, DRAC, PET)."""
+def ssm_options(ego_id: str, out_dir: Path, cfg: SimConfig) -> tuple[str, ...]:
+    """SUMO options that attach the SSM device to the ego only (TTC, DRAC, PET), with
+    the TTC threshold ``cfg.metrics.ssm_ttc`` and the range ``cfg.ego.perception_range``."""
     return (
         "--device.ssm.explicit", ego_id,
         "--device.ssm.measures", "TTC DRAC PET",
-        "--device.ssm.thresholds", f"{ttc_threshold} 3.0 2.0",
-        "--device.ssm.range", "150",
+        "--device.ssm.thresholds", f"{cfg.metrics.ssm_ttc!r} {_DRAC_THRESHOLD} {_PET_THRESHOLD}",
+        "--device.ssm.range", f"{cfg.ego.perception_range!r}",
         "--device.ssm.trajectories", "false",
         "--device.ssm.file", str(out_dir / SSM_FILE),
     )  # fmt: skip
@@ -32,14 +45,24 @@ def _minmax(root: ET.Element, tag: str, pick) -> float:
     return pick(values) if values else math.nan
 
 
-def read_ssm(path: Path) -> dict[str, float]:
-    """SUMO's extremes over every conflict in its output, under sumo_ssm_* keys (NaN: none)."""
+def read_ssm(path: Path, ttc_threshold: float | None = None) -> dict[str, float]:
+    """SUMO's extremes over every conflict in its output, under sumo_ssm_* keys (NaN:
+    none). The keys are there even when SUMO wrote no file (no conflict at all)."""
+    out: dict[str, float] = {
+        "sumo_ssm_conflicts": 0,
+        "sumo_ssm_min_ttc_s": math.nan,
+        "sumo_ssm_max_drac_mps2": math.nan,
+        "sumo_ssm_min_pet_s": math.nan,
+    }
+    if ttc_threshold is not None:
+        out["sumo_ssm_ttc_threshold_s"] = float(ttc_threshold)
     if not path.is_file():
-        return {}
+        return out
     root = ET.parse(path).getroot()
-    return {
+    out.update({
         "sumo_ssm_conflicts": len(root.findall("conflict")),
         "sumo_ssm_min_ttc_s": _minmax(root, "minTTC", min),
         "sumo_ssm_max_drac_mps2": _minmax(root, "maxDRAC", max),
         "sumo_ssm_min_pet_s": _minmax(root, "PET", min),
-    }
+    })  # fmt: skip
+    return out
