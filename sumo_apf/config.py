@@ -308,6 +308,9 @@ class MetricsParams:
     """Surrogate safety measures of ``sumo_apf/metrics.py`` (evaluation only, not the paper's)."""
 
     ttc_threshold: float = 3.0  # [s] TTC* of TET/TIT: the usual upper value (1.5-3 s in SSM use)
+    # [s] a vehicle on another road (crossing or merging traffic) within this 2-D TTC of
+    # the ego is a junction conflict: the usual 1.5 s of conflict studies
+    conflict_ttc: float = 1.5
     ttc_2d_horizon: float = 10.0  # [s] 2-D constant-velocity TTC look-ahead; later = none (inf),
     # constant velocity says nothing useful about road traffic more than ~10 s ahead
     # [s] TTC threshold of SUMO's SSM device (``--ssm``): it logs an encounter only below

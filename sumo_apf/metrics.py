@@ -40,6 +40,9 @@ key                        unit   definition
 ``distance_m``             m      last tick's ``s`` minus the first's (along the reference line)
 ``path_length_m``          m      length of the CG's polyline, sum of ``|(dx, dy)|``
 ``lane_changes``           --     ticks where ``lane`` differs from the previous tick's
+``junction_conflicts``     --     vehicles on other roads (lane -1: crossing or merging traffic)
+                                  that came within ``conflict_ttc`` 2-D TTC of the ego
+                                  (``junction_conflict_ids``)
 ``lane_change_events``     --     per change episode: times, lanes, target, speeds, peak
                                   lateral acceleration / jerk, longitudinal jerk, and the
                                   smallest gaps it left ahead of and behind it in the
@@ -454,6 +457,9 @@ def compute(
     np.minimum.at(ttc_2d, nb.tick, ttc_pair)
     nearest_2d = nearest_per_tick(nb.tick, np.isfinite(ttc_pair), ttc_pair, n)
     hit = overlaps(ego_box, other_box) if len(nb) else np.zeros(0, dtype=bool)
+    # vehicles on other roads (crossing, merging: lane -1) the ego came close to colliding with
+    other_road = (nb.lane < 0) & (ttc_pair < params.conflict_ttc)
+    conflicts = sorted({str(nb.ids[v]) for v in nb.vid[other_road]})
     events = collision_events(
         nb.tick, nb.vid, hit, nb.ids, t, np.hypot(v_rel[:, 0], v_rel[:, 1]), mode
     )
@@ -515,6 +521,8 @@ def compute(
         "lane_changes": int(np.count_nonzero(np.diff(lane))),
         "lane_change_episodes": sum(1 for _, b in episodes if b < n - 1),
         "lane_change_events": figures,
+        "junction_conflicts": len(conflicts),
+        "junction_conflict_ids": conflicts,
     }
     per_tick = pd.DataFrame(
         {

@@ -447,3 +447,18 @@ def test_planner_target_lane_wins_for_back_to_back_changes():
     empty = pd.DataFrame({c: pd.Series(dtype=dt) for c, dt in TRAFFIC_COLUMNS.items()})
     _, per_tick = metrics.compute(traj, empty, EGO)
     np.testing.assert_array_equal(per_tick["target_lane"], planned)
+
+
+def test_crossing_traffic_on_another_road_is_a_junction_conflict_not_a_leader():
+    """The ego drives +x at 10 m/s through the origin at t = 5 s; a car on the crossing road
+    (lane -1) drives +y and reaches the origin 0.5 s later: a near miss. The same car 8 s
+    later is no conflict."""
+    t = np.arange(0.0, 10.0, 0.05)
+    traj = trajectory(t, 10.0 * t - 50.0, 10.0)
+    near = vehicle("cross", t, 0.0, 10.0, d=10.0 * t - 55.0, lane=-1, yaw=math.pi / 2)
+    far = vehicle("late", t, 0.0, 10.0, d=10.0 * t - 135.0, lane=-1, yaw=math.pi / 2)
+    summary, per_tick = metrics.compute(traj, traffic(near, far), VehicleParams())
+    assert summary["junction_conflicts"] == 1
+    assert summary["junction_conflict_ids"] == ["cross"]
+    # on another road: never the ego's leader, whatever its projection says
+    assert not per_tick["leader_id"].astype(str).eq("cross").any()
