@@ -137,3 +137,29 @@ def test_friction_steer_limit_falls_with_speed_within_the_actuator_limit() -> No
     # K_us a is the understeer margin over the kinematic angle: ~0.02 rad at 0.9 mu g
     margin = bicycle.understeer_gradient(VEH) * a
     assert limits[-1] == pytest.approx(np.arctan(VEH.wheelbase * a / 45.0**2) + margin)
+
+
+@pytest.mark.parametrize("speed", [5.0, 10.0, 20.0, 30.0])
+@pytest.mark.parametrize("steer", [-0.05, 0.02])
+def test_steady_state_sideslip_is_the_linear_models_slip_on_its_circle(speed, steer) -> None:
+    A, B = bicycle.continuous_matrices(VEH, speed, MPC)
+    vy, r = np.linalg.solve(A[np.ix_(LAT, LAT)], -B[LAT, 0] * steer)
+    kappa = r / speed  # [1/m] the circle the steady turn drives
+    assert bicycle.steady_state_sideslip(VEH, speed, kappa) == pytest.approx(vy / speed, rel=1e-9)
+
+
+@pytest.mark.parametrize("speed", [3.0, 4.0, 6.0])
+def test_steady_state_sideslip_matches_the_nonlinear_plant_in_a_tight_turn(speed) -> None:
+    """The plant held at 0.4 rad (a ~7 m urban turn): its body slip v_y / v_x is the
+    formula's at its path curvature r / v_x within 0.005 rad (measured 0.0001-0.0023 rad
+    of 0.21-0.23 rad: the nose lies well behind the CG's direction of travel)."""
+    from sumo_apf.config import PlantParams
+    from sumo_apf.vehicle import ActuatorCommand, EgoPlant
+
+    plant = EgoPlant(VEH, PlantParams(), EgoPlant.initial_state(VEH, 0.0, 0.0, 0.0, speed))
+    hold = 0.02 * VEH.mass * 9.81  # [N] against rolling and cornering losses
+    for _ in range(400):
+        st = plant.step(ActuatorCommand(0.4, hold), 0.01)
+    beta = bicycle.steady_state_sideslip(VEH, st.vx, st.yaw_rate / st.vx)
+    assert 0.2 < st.vy / st.vx < 0.25
+    assert st.vy / st.vx == pytest.approx(beta, abs=0.005)

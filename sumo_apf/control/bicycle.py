@@ -104,6 +104,21 @@ def steady_state_yaw_rate(vehicle: VehicleParams, speed: float, steer: float) ->
     return speed * steer / (vehicle.wheelbase + understeer_gradient(vehicle) * speed**2)
 
 
+def steady_state_sideslip(vehicle: VehicleParams, speed: float, curvature) -> np.ndarray | float:
+    """[rad] body slip angle beta = v_y / u at the CG of the linear model turning steadily
+    on a path of ``curvature`` [1/m] at ``speed`` [m/s]: (l_r - m l_f u^2 / (C_r L)) kappa.
+
+    The CG's velocity points along the path, so the body's yaw lies ``beta`` behind the
+    path's heading (a left turn, kappa > 0: beta > 0, the nose turned less than the path).
+    At low speed this is the kinematic l_r kappa (0.23 rad on a 7 m radius); it falls
+    through zero at u^2 = l_r C_r L / (m l_f) (~18 m/s for the default car) and stays
+    small beyond on any road a car can take at that speed.
+    """
+    m, L = vehicle.mass, vehicle.wheelbase
+    lag = m * vehicle.lf * speed * speed / (vehicle.cornering_stiffness_rear * L)
+    return (vehicle.lr - lag) * curvature
+
+
 def friction_steer_limit(vehicle: VehicleParams, speed: float, lateral_accel: float) -> float:
     """[rad] the steady-state road-wheel angle that turns at ``lateral_accel`` [m/s^2] at
     ``speed`` [m/s]: atan(L a / u^2) + K_us a (kinematic turn plus the understeer the

@@ -19,6 +19,33 @@ the linear MPC in the regime it was tuned for:
   at the steering bound and overshooting; nor does a current error beyond the soft
   bound ``max_lateral_error`` put the slack in charge.
 
+Tight turns at low speed (issue 12, point 8; tests/test_tracker.py). Two things make
+the MPC's reference one its model can follow exactly in a steady turn:
+
+- The heading reference is the yaw of a car whose centre of gravity follows the path:
+  the path's heading less the steady-state body slip ``bicycle.steady_state_sideslip``
+  at the path's curvature, (l_r - m l_f v^2 / (C_r L)) kappa. At the CG the velocity,
+  not the nose, points along the path; on a 7 m urban turn at 4 m/s the nose lies
+  0.22 rad behind it. Asked for the path's own heading, the MPC weighed that heading
+  error (q_heading) against the lateral one and cut the corner: the ego lagged its path
+  by 0.6-0.7 m (heading error 0.2 rad) with the steering well inside its limits. A
+  curvature feed-forward of the steering is not needed: the MPC penalises steering
+  increments only, so it holds any steady steer at no cost, and it previews the turn
+  through its reference; what was missing was a reference consistent with the turn.
+- Below ``mpc.min_speed`` the model runs at the floor u, faster than the car (v_x), and
+  its reference is sampled at the distances u covers, so it plans in distance. Its
+  initial lateral velocity and yaw rate are scaled by u / v_x: the model starts from the
+  car's own body slip v_y / v_x and path curvature r / v_x, not from a slip too small by
+  v_x / u, which it read as a drift out of the turn (0.16 instead of 0.11 m off the path
+  on that turn at 3 m/s). The scaled state is the car's path, travelled faster: a steady
+  turn's steer at the floor differs from the car's by the understeer term only (< 2 %
+  at 3-5 m/s). Lowering the floor instead would break the forward-Euler model
+  (tests/test_bicycle.py); a longer ``horizon``, a smaller ``r_steer_rate`` or a lower
+  ``min_speed`` alone did not help.
+
+The slip is taken at the car's speed v_x (where its nose will point), the scale is
+capped at u / ``_SCALE_FLOOR_SPEED`` when pulling away.
+
 Fallback (a failed or non-finite MPC solve, or a non-finite speed command): the MPC
 holds the previous steering command within its limits, and the longitudinal command
 brakes at ``fallback.brake_decel``; the tick is counted in ``failures``.
@@ -32,7 +59,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_apf.config import GRAVITY, SimConfig
-from sumo_apf.control.bicycle import friction_steer_limit
+from sumo_apf.control.bicycle import friction_steer_limit, steady_state_sideslip
 from sumo_apf.control.longitudinal import LongitudinalCommand, PreviewPi
 from sumo_apf.control.mpc import LateralCommand, LateralMpc, LateralProblem
 from sumo_apf.geometry.refline import ReferenceLine
@@ -46,9 +73,12 @@ def wrap_angle(a):
 
 
 _HERE = ("d", "x", "y", "yaw", "speed")  # reference channels at the ego's s
-_AHEAD = ("x", "y", "yaw")  # channels the MPC needs along its horizon
+_AHEAD = ("x", "y", "yaw", "curvature")  # channels the MPC needs along its horizon
 _SPEED = ("speed",)
 _TWO_PI = 2 * math.pi
+# [m/s] the speed below which the model's rates stop being scaled up (see the docstring):
+# the scale u / v_x stays finite (<= 10 at the default min_speed) when pulling away
+_SCALE_FLOOR_SPEED = 0.5
 
 
 def _wrap(a: float) -> float:
@@ -80,7 +110,7 @@ class Tracker:
         self.line = line
         dt = cfg.timing.controller_dt
         self.dt = dt
-        self.mpc = LateralMpc(cfg.vehicle, cfg.mpc, dt)
+        self.mpc = LateralMpc(cfg.vehicle, cfg.mpc, dt, qp=cfg.qp)
         self.pi = PreviewPi(cfg.vehicle, cfg.longitudinal, dt)
         self._steps = np.arange(1, cfg.mpc.horizon + 1) * dt
         self._steer_cmd = 0.0
@@ -95,7 +125,10 @@ class Tracker:
         # Along the reference line the ego covers ds = v dt / (1 - kappa d).
         stretch = 1.0 / max(1.0 - kappa * d, 0.5)
         u = max(state.vx, self.cfg.mpc.min_speed)
-        ax, ay, ayaw = ref.sample_channels(s + u * stretch * self._steps, _AHEAD)
+        # below min_speed the model runs faster than the car: its rates scaled to match the
+        # car's path angles (v_y / v_x, r / v_x) at the model's speed (module docstring)
+        time_scale = u / max(state.vx, _SCALE_FLOOR_SPEED)
+        ax, ay, ayaw, akappa = ref.sample_channels(s + u * stretch * self._steps, _AHEAD)
         c, sn = math.cos(theta), math.sin(theta)
         dx, dy = ax - state.x, ay - state.y
         heading_error = _wrap(state.yaw - theta)
@@ -106,13 +139,15 @@ class Tracker:
         seen = bound * math.tanh(offset / bound)
         problem = LateralProblem(
             speed=state.vx,
-            vy=state.vy,
-            yaw_rate=state.yaw_rate,
+            vy=state.vy * time_scale,
+            yaw_rate=state.yaw_rate * time_scale,
             heading=heading_error,
             lateral=offset - seen,
             steer=self._steer_cmd,
             y_ref=-sn * dx + c * dy,
-            psi_ref=wrap_angle(ayaw - theta),
+            # the yaw of a car whose CG follows the path: its heading less the body slip
+            psi_ref=wrap_angle(ayaw - theta)
+            - steady_state_sideslip(self.cfg.vehicle, state.vx, akappa),
             steer_limit=friction_steer_limit(self.cfg.vehicle, state.vx, self._lateral_accel_limit),
         )
         lateral = self.mpc.step(problem)
