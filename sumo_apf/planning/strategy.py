@@ -75,9 +75,11 @@ class ApfPlanner:
             self.road if plain == cfg.road else RoadSpeed(line, layout, plain, cfg.vehicle)
         )
         self.lane_change_speed = LaneChangeSpeedPlanner(
-            cfg.speed, cfg.vehicle, cfg.apf, cfg.longitudinal
+            cfg.speed, cfg.vehicle, cfg.apf, cfg.longitudinal, qp=cfg.qp
         )
-        self.car_following = CarFollowingMpc(cfg.speed, cfg.vehicle, cfg.apf, cfg.longitudinal)
+        self.car_following = CarFollowingMpc(
+            cfg.speed, cfg.vehicle, cfg.apf, cfg.longitudinal, qp=cfg.qp
+        )
         self.lane: int | None = None
         self.change: _Change | None = None
         self.settling: GdmPath | None = None  # a completed change's path, until its end
