@@ -200,6 +200,9 @@ class StrategyParams:
     target_horizon: float = 120.0  # [m] D_t: a slower leader nearer than this is a TO
     slower_margin: float = 1.0  # [m/s] "slower" = below the desired speed by more than this
     change_done_tolerance: float = 0.2  # [m] the change ends this close to the target centre
+    # [m] further than this from its committed path, the ego re-plans from where it is
+    # (a quarter lane: the tracker holds 0.1 m, a path left by more is no longer followed)
+    replan_deviation: float = 1.0
     passing_sides: str = "left,right"  # sides tried in order: "left", "right" or both
     leader_range: float = 150.0  # [m] vehicles ahead in the lane nearer than this are followed
     plan_length: float = 150.0  # [m] length of the reference handed to the tracker

@@ -112,3 +112,20 @@ def test_target_lane_vehicle_alongside_blocks_the_change():
     cars = traffic(("to", 160.0, 0.0, 0, 0.0), ("side", 102.0, 4.0, 1, V))
     ref = p.plan(ego_at(100.0, 0.0, 0), cars)
     assert ref.mode == "follow" and p.change is None
+
+
+def test_a_committed_change_the_ego_has_left_is_replanned_from_where_it_is():
+    p = planner(layout((4.0, 4.0)))
+    to = traffic(("to", 160.0, 0.0, 0, 0.0))
+    p.plan(ego_at(100.0, 0.0, 0), to)
+    assert p.change is not None
+    path_d = float(np.interp(110.0, p.change.path.s, p.change.path.d))
+    # within the tolerance of its path: the change goes on
+    p.plan(ego_at(110.0, path_d + 0.5, 0), to)
+    assert p.change is not None and p.replans == 0
+    # thrown 1.5 m off it (to the right of the road's lane 0): dropped and planned anew
+    ref = p.plan(ego_at(112.0, path_d - 1.5, 0), to)
+    assert p.replans == 1
+    assert ref.s[0] <= 112.0 <= ref.s[-1]
+    # the new plan starts where the ego is, not on the path it left
+    assert abs(ref.sample(112.0)["d"] - (path_d - 1.5)) < abs(ref.sample(112.0)["d"] - path_d)

@@ -84,6 +84,7 @@ class ApfPlanner:
         self.change: _Change | None = None
         self.settling: GdmPath | None = None  # a completed change's path, until its end
         self.lane_changes = 0  # completed
+        self.replans = 0  # committed paths dropped because the ego had left them
 
     # -- perception helpers -------------------------------------------------------------
 
@@ -117,6 +118,7 @@ class ApfPlanner:
     def plan(self, ego: EgoObservation, traffic: Neighbours) -> ReferenceTrajectory:
         if self.lane is None:
             self.lane = ego.lane
+        self._drop_a_path_left_behind(ego)
         if self.change is not None:
             target_d = float(self.lane_centre(np.array([ego.s]), self.change.target_lane)[0])
             if abs(ego.d - target_d) < self.cfg.strategy.change_done_tolerance:
@@ -168,6 +170,23 @@ class ApfPlanner:
         info = PlanInfo(path_time, speed_time, speed.status, fallback=not speed.ok)
         target = leader.id if is_target else ""
         return self._reference(ego, self.settling, self.lane, speed, mode, target, info)
+
+    def _drop_a_path_left_behind(self, ego: EgoObservation) -> None:
+        """An ego further than ``strategy.replan_deviation`` from its committed path (a
+        change or a change's settling tail) re-plans from where it is, in the lane it is
+        in, as production stacks do: holding a path the ego has left only makes the
+        tracker chase it."""
+        limit = self.cfg.strategy.replan_deviation
+        for path in (p for p in (self.change and self.change.path, self.settling) if p):
+            if (
+                path.s[0] <= ego.s <= path.s[-1]
+                and abs(ego.d - np.interp(ego.s, path.s, path.d)) > limit
+            ):
+                self.change = None
+                self.settling = None
+                self.lane = ego.lane
+                self.replans += 1
+                return
 
     def _candidate_lanes(self, ego: EgoObservation, traffic: Neighbours, to: Leader) -> list[int]:
         """Lanes to try, in the configured order: they exist along the manoeuvre and are
