@@ -56,3 +56,33 @@ def test_red_lights_are_stop_lines(tmp_path):
     assert summary["red_lights_passed"] == 0
     stopped = traj["speed"].to_numpy() < 0.3
     assert np.count_nonzero(stopped) * 0.02 > 5.0  # it waited at a red
+
+
+def test_lanes_that_need_changes_agree_with_sumos_best_lanes():
+    """SUMO's getBestLanes on the exit route: the lane it calls best (offset 0) is the one
+    we say needs the fewest changes, and the offsets between lanes agree. (SUMO takes the
+    diverging connection into the deceleration lane as no change at all, so its counts
+    are ours less that one change.)"""
+    import libsumo
+    import sumolib
+
+    from sumo_apf.sumo.network import read_net, route_geometry
+
+    cfg = ROADS / "accel_lane_exit/exit.sumocfg"
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(cfg), "--no-step-log", "true"])
+    try:
+        while "ego" not in libsumo.vehicle.getIDList():
+            libsumo.simulationStep()
+        best = libsumo.vehicle.getBestLanes("ego")
+        route = list(libsumo.vehicle.getRoute("ego"))
+    finally:
+        libsumo.close()
+    geo = route_geometry(read_net(ROADS / "accel_lane_exit/accel_lane_exit.net.xml"), route)
+    ours, theirs = [], []
+    for lane_id, _length, _occupation, offset, _allowed, _next in best:
+        (st,) = geo.corridor.stretches(lane_id)
+        ours.append(geo.layout.changes_needed(float(st.s[0]) + 5.0, st.lane))
+        theirs.append(offset)
+    assert len(ours) == 2
+    assert np.argmin(np.abs(ours)) == theirs.index(0)
+    assert np.diff(ours).tolist() == np.diff(theirs).tolist()
