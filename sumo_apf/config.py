@@ -278,8 +278,10 @@ class RoadParams:
     # [-] share of vehicle.max_steer_rate a bend's entry may need at the planned speed
     steer_rate_share: float = 0.5
     # [-] the reference line bends at most this share of the car's tightest turn
-    # (tan(max_steer) / wheelbase) where the smoothing box allows: room to correct errors
-    steer_curvature_share: float = 0.75
+    # (tan(max_steer) / wheelbase) where the smoothing box allows: room to correct errors;
+    # grid turns: 0.9 gave 0.10 m p90 / 0.48 m max off SUMO's lanes, 0.75 in a wider
+    # junction box cut the corners by 0.8 m
+    steer_curvature_share: float = 0.9
     amber_decel: float = 3.0  # [m/s^2] an amber light is a stop line if this stops the ego
     # [s] time gap kept ahead of and behind the ego in a merge the road forces (the lane
     # ends): merging drivers accept 0.5-1 s; eq 10's 1.5 s both ways fits no dense flow

@@ -37,10 +37,6 @@ from sumo_apf.geometry.smoothing import resample, smooth_polyline
 _SPACING = 1.0  # [m] resampling of the chain and of lane shapes; the layout's s grid
 # [m] a corner is rounded off within this box; the tracker follows 0.15 m p90 on top.
 SMOOTHING_BOUND = 0.3
-# [m] ... and within this through junctions: SUMO's internal lanes of an urban turn bend
-# at about the car's tightest radius (5.2 m); widening it keeps the steering off its stop
-JUNCTION_BOUND = 0.8
-_JUNCTION_APPROACH = 5.0  # [m] the junction's box reaches this far onto its edges
 _BLEND_LENGTH = 150.0  # [m] the chain moves to a continuing lane over this (or the edge)
 _SEARCH_MARGIN = 30.0  # [m] + 5 %: window of s around an edge's chain position for projection
 _JUNCTION_GAP = 80.0  # [m] a lane absent for at most this between two edges is bridged
@@ -252,8 +248,8 @@ def route_geometry(
     reach = _reach(edges)
     chain = _chain(edges, index, reach)
 
-    # The chain's raw points, where each edge starts along them, and which are junctions'.
-    pieces, starts, junction = [], [], []
+    # The chain's raw points and where each edge starts along them.
+    pieces, starts = [], []
     n_points = 0
     for i, (r0, r1) in enumerate(chain):
         shape = np.asarray(edges[i][r0].getShape(), float)
@@ -266,7 +262,6 @@ def route_geometry(
             nxt = edges[i + 1][chain[i + 1][0]]
             conn = next((c for c in _connections(edges[i][r1], [nxt])), None)
             for _vid, vshape in _via_shapes(net, conn) if conn is not None else []:
-                junction.append((n_points, n_points + len(vshape) - 1))
                 pieces.append(vshape)
                 n_points += len(vshape)
     points = np.concatenate(pieces)
@@ -275,11 +270,7 @@ def route_geometry(
     raw, raw_s = resample(points, _SPACING)
     if raw_s[-1] < 2.0 * _SPACING:
         raise GeometryError("the route is too short for a reference line")
-    bound = np.full(len(raw_s), SMOOTHING_BOUND)
-    for a, b in junction:  # a junction's lanes are SUMO's construction, not surveyed road
-        near = (raw_s >= arc[a] - _JUNCTION_APPROACH) & (raw_s <= arc[b] + _JUNCTION_APPROACH)
-        bound[near] = JUNCTION_BOUND
-    line = ReferenceLine(smooth_polyline(raw, bound, max_curvature))
+    line = ReferenceLine(smooth_polyline(raw, SMOOTHING_BOUND, max_curvature))
     # The smoothing's shift of the chain, e(s): taken off every lane's offset below.
     rs, rd = line.to_frenet_window(
         raw[:, 0], raw[:, 1], raw_s - _window(raw_s), raw_s + _window(raw_s)
