@@ -86,3 +86,23 @@ def test_lanes_that_need_changes_agree_with_sumos_best_lanes():
     assert len(ours) == 2
     assert np.argmin(np.abs(ours)) == theirs.index(0)
     assert np.diff(ours).tolist() == np.diff(theirs).tolist()
+
+
+@pytest.mark.parametrize("step", [0.2, 1.0])
+def test_shipped_step_lengths_drive_the_same_road(tmp_path, step):
+    """SUMO steps of 0.2 and 1 s (as shipped scenarios use): the ego keeps its own
+    10/20/50 ms clock and completes the lane-add road in its lane like at 0.05 s."""
+    src = ROADS / "lane_add_right"
+    cfg = tmp_path / "s.sumocfg"
+    cfg.write_text(
+        (src / "lane_add_right.sumocfg").read_text()
+        .replace('value="lane_add_right.', f'value="{src}/lane_add_right.')
+        .replace('<step-length value="0.05"/>', f'<step-length value="{step}"/>')
+    )  # fmt: skip
+    out = tmp_path / "out"
+    summary = run(RunRequest(sumocfg=cfg, out_dir=out, desired_speed_from_sumo=True))
+    _completed_without_fault(summary)
+    traj = pd.read_parquet(out / "trajectory.parquet")
+    assert np.all(np.diff(traj["t"]) == pytest.approx(0.02))  # the tracker's own ticks
+    assert traj["lane_offset"].abs().max() < 0.1
+    assert summary["timing"]["sumo_ticks"] == pytest.approx(len(traj) * 0.02 / step, abs=2)
