@@ -1,6 +1,9 @@
 """What the road asks, in SUMO: a merge from an acceleration lane into 1800 veh/h, an exit
 reached from the left lane, red lights stopped at (the test roads of tests/data/roads)."""
 
+import json
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -106,3 +109,23 @@ def test_shipped_step_lengths_drive_the_same_road(tmp_path, step):
     assert np.all(np.diff(traj["t"]) == pytest.approx(0.02))  # the tracker's own ticks
     assert traj["lane_offset"].abs().max() < 0.1
     assert summary["timing"]["sumo_ticks"] == pytest.approx(len(traj) * 0.02 / step, abs=2)
+
+
+def test_a_run_that_leaves_the_road_fails_and_says_where(tmp_path):
+    """A steering stop of 0.003 rad cannot hold the curve's 350 m bend (0.008 rad): the ego
+    leaves the road, and the run ends failed with exit code 1 instead of complete."""
+    networks = Path(__file__).parent.parent / "networks"
+    out = tmp_path / "out"
+    proc = subprocess.run(
+        [sys.executable, "-c", "import sys; from sumo_apf.cli import main; sys.exit(main())",
+         "run", str(networks / "curve.sumocfg"), "--out", str(out), "--quiet",
+         "--set", "vehicle.max_steer=0.003"],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert proc.returncode == 1, proc.stderr
+    assert "left the road" in proc.stderr.splitlines()[-1]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["status"] == "failed" and summary["ended_by"] == "left the road"
+    failure = summary["failure"]
+    assert failure["value"] > failure["threshold"] and failure["duration_s"] > 1.0
+    assert not summary["route_completed"]
