@@ -177,8 +177,14 @@ def smooth(
     s0, d0 = float(raw.s[0]), float(raw.d[0])
     n = int(math.ceil((raw.s[-1] + p.settle_length - s0) / h)) + 1
     s = s0 + h * np.arange(n)
-    d_end = float(field.target_centre(raw.s[-1])) if raw.converged else float(raw.d[-1])
-    y = np.interp(s, raw.s, raw.d, right=d_end)
+    y = np.interp(s, raw.s, raw.d)
+    if raw.converged:  # the settling tail follows the target lane's centre (on real roads
+        # it moves against the reference line where lanes merge or the line changes lane)
+        tail = s > raw.s[-1]
+        y[tail] = field.target_centre(s[tail])
+        d_end = float(field.target_centre(s[-1]))
+    else:
+        d_end = float(raw.d[-1])
     ell = max(p.min_smoothing_length, v * p.smoothing_time)
     # The raw path's range; near the ego widened by where its own heading carries it.
     early = s - s0 <= 3.0 * ell

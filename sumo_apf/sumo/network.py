@@ -285,6 +285,7 @@ def route_geometry(
     W, V = C.copy(), C.copy()
     edge_of_row = np.zeros(len(grid), dtype=int)
     stops: list[list[float]] = [[] for _ in range(n_idx)]  # [m] where each lane stops serving
+    junctions: list[tuple] = []
     stretches: list[CorridorLane] = []
     for i, lanes in enumerate(edges):
         s_mid = edge_start_raw[i] * scale
@@ -307,9 +308,12 @@ def route_geometry(
                 stops[k].append(float(s[-1]))
             stretches.append(CorridorLane(lane.getID(), k, a * _pos_scale(lane, a), s))
         if i + 1 < len(edges):
-            stretches += _junction_stretches(net, line, edges, index, i, hi, residual)
+            inner, shapes = _junction_stretches(net, line, edges, index, i, hi, residual)
+            stretches += inner
+            junctions += shapes
     for i in range(1, len(edges)):  # after every route lane's stretch is known
         stretches += _feeder_stretches(net, edges, index, i, stretches, set(ids))
+    _fill_junctions(grid, C, W, V, junctions)
     _bridge_junctions(C, W, V)
     E = _route_ends(grid, C, stops, line.length)
     sections = _sections(grid, C, W, V, E, [ids[i] for i in edge_of_row])
@@ -328,19 +332,38 @@ def _pos_scale(lane, arc: np.ndarray) -> float:
     return lane.getLength() / max(float(arc[-1]), 1e-9)
 
 
-def _junction_stretches(net, line, edges, index, i, s_end, residual) -> list[CorridorLane]:
-    """Internal lanes of the connections from edge i's lanes into edge i+1's."""
-    out = []
+def _junction_stretches(net, line, edges, index, i, s_end, residual):
+    """Internal lanes of the connections from edge i's lanes into edge i+1's: their
+    corridor stretches, and (straight on?, lane, s, d, width, speed limit) of their shapes."""
+    out, shapes = [], []
     lo = s_end - max(lane.getLength() for lane in edges[i]) * 1.05 - _SEARCH_MARGIN
-    for a in edges[i]:
+    for r, a in enumerate(edges[i]):
         for c in _connections(a, edges[i + 1]):
             k = index[i + 1][edges[i + 1].index(c.getToLane())]
             for vid, vshape in _via_shapes(net, c):
                 if np.sum(np.hypot(*np.diff(vshape, axis=0).T)) < 0.05:
                     continue  # a zero-length internal lane: nothing to stand on
-                arc, s, _ = _project_shape(line, vshape, lo, s_end + 2 * _SEARCH_MARGIN, residual)
+                arc, s, d = _project_shape(line, vshape, lo, s_end + 2 * _SEARCH_MARGIN, residual)
                 out.append(CorridorLane(vid, k, arc * _pos_scale(net.getLane(vid), arc), s))
-    return out
+                via = net.getLane(vid)
+                shapes.append((index[i][r] == k, k, s, d, via.getWidth(), via.getSpeed()))
+    return out, shapes
+
+
+def _fill_junctions(grid, C, W, V, shapes) -> None:
+    """Lane centres through junctions from SUMO's internal lanes that go straight on (a
+    lane's own course; a diverging or merging connection is a lane change), in place,
+    where no normal lane covers the row; the limit is the internal lane's (SUMO's turning
+    speed)."""
+    for straight, k, s, d, width, speed in shapes:
+        if not straight:
+            continue
+        order = np.argsort(s)
+        s, d = s[order], d[order]
+        rows = (grid >= s[0]) & (grid <= s[-1]) & np.isnan(C[:, k])
+        C[rows, k] = np.interp(grid[rows], s, d)
+        W[rows, k] = width
+        V[rows, k] = speed
 
 
 def _feeder_stretches(net, edges, index, i, known, route_ids) -> list[CorridorLane]:
