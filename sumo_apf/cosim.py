@@ -410,21 +410,19 @@ def _check_contacts(
     A contact counts as caused by the other vehicle (``ego_at_fault`` false) when it
     came from behind in the ego's lane while the ego was not changing lane.
     """
-    if not len(traffic):
-        tracker.update(t, {})
-        return
     v = cfg.vehicle
     shift = v.cg_to_front - 0.5 * v.length  # CG -> footprint centre, along the heading
-    ego = corners(
-        pose.x + shift * math.cos(pose.yaw),
-        pose.y + shift * math.sin(pose.yaw),
-        pose.yaw,
-        v.length,
-        v.width,
-    )
-    hit = overlaps(ego, corners(traffic.x, traffic.y, traffic.yaw, traffic.length, traffic.width))
+    cx, cy = pose.x + shift * math.cos(pose.yaw), pose.y + shift * math.sin(pose.yaw)
+    near = _within_reach(cx, cy, 0.5 * math.hypot(v.length, v.width), traffic)
+    if not near.size:
+        tracker.update(t, {})
+        return
+    ego = corners(cx, cy, pose.yaw, v.length, v.width)
+    others = corners(traffic.x[near], traffic.y[near], traffic.yaw[near],
+                     traffic.length[near], traffic.width[near])  # fmt: skip
+    hit = near[overlaps(ego, others)]
     touching = {}
-    for i in np.flatnonzero(hit):
+    for i in hit:
         rel = np.array([math.cos(pose.yaw), math.sin(pose.yaw)]) * pose.speed
         rel -= np.array([math.cos(traffic.yaw[i]), math.sin(traffic.yaw[i])]) * traffic.speed[i]
         from_behind = traffic.s[i] < s and abs(traffic.d[i] - d) < _REAR_END_OFFSET
@@ -434,6 +432,17 @@ def _check_contacts(
             "ego_at_fault": not (from_behind and mode != "change"),
         }
     tracker.update(t, touching)
+
+
+def _within_reach(cx: float, cy: float, radius: float, traffic) -> np.ndarray:
+    """Indices of the vehicles whose footprint could touch a body of circumradius
+    ``radius`` [m] centred at (cx, cy): the broad phase before the footprint test.
+
+    Each rectangle lies inside its circumscribed circle, so centres further apart than
+    the two radii cannot overlap; the 1e-6 m slack keeps rounding on the safe side, so
+    the footprint test sees every vehicle that could touch (identical results)."""
+    reach = radius + 0.5 * np.hypot(traffic.length, traffic.width) + 1e-6
+    return np.flatnonzero((traffic.x - cx) ** 2 + (traffic.y - cy) ** 2 <= reach * reach)
 
 
 def _max_abs(values: np.ndarray) -> float:

@@ -5,6 +5,8 @@
     python tools/bench.py --no-dense --source /tmp/base   # another checkout (before/after)
     python tools/bench.py --no-dense --scenarios s1 --scaling   # + 10 / 50 / 200 vehicles
     python tools/bench.py --scenarios --no-dense --qp-floor    # QP solvers alone, recorded QPs
+    python tools/bench.py --scenarios s4 --roads      # + the real networks (their own egos)
+    python tools/bench.py --scenarios --no-dense --perception 30 50 100 200   # micro-bench
 
 Each configuration runs ``--repeats`` times with the APF planner and as often with
 ``--planner sumo`` (SUMO alone drives the ego: the floor), each run in its own
@@ -19,6 +21,11 @@ Each configuration runs ``--repeats`` times with the APF planner and as often wi
 * latencies [ms] from trajectory.parquet: planner p50 / p99 at the planning ticks
   (``planner_time``; its path / speed parts from ``path_time``, ``speed_time``),
   controller and MPC solve p50 / p99 over all controller ticks.
+
+``--roads`` adds real networks (``ROADS``: an on-ramp merge and SUMO's shipped ramp,
+each with its own ego); ``--network CFG[:EGO]`` any other. ``--perception N ...`` times
+perception (``SumoBridge.neighbours`` on a synthetic context-subscription result) and
+the contact check with N vehicles on a real corridor, in process.
 """
 
 from __future__ import annotations
@@ -37,6 +44,16 @@ import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
 DENSE = ("dense", ROOT / "networks" / "curve_dense.sumocfg", 200.0)
+ACCEL_LANE = ROOT / "tests" / "data" / "roads" / "accel_lane_exit" / "accel_lane.sumocfg"
+
+
+def _shipped_ramp() -> Path:
+    import sumo
+
+    return Path(sumo.__file__).parent / "tools" / "game" / "ramp.sumocfg"
+
+
+ROADS = (("accel_lane", lambda: ACCEL_LANE, "ego"), ("ramp", _shipped_ramp, "highway1.0"))
 STAGES = (
     ("sumo_step", "SUMO step"), ("sumo_io", "SUMO I/O"), ("perception", "perception"),
     ("ego_frenet", "ego Frenet"), ("planner", "planner"), ("controller", "controller"),
@@ -60,13 +77,17 @@ def machine() -> str:
     )
 
 
-def run_once(config: Path, end: float | None, planner: str, source: Path | None) -> dict:
+def run_once(
+    config: Path, end: float | None, planner: str, source: Path | None, ego: str | None = None
+) -> dict:
     """One run in a fresh process; its summary, timing and latency figures."""
     with tempfile.TemporaryDirectory(prefix="bench-") as tmp:
         out = Path(tmp) / "run"
         cmd = [sys.executable, "-m", "sumo_apf.cli", "run", str(config), "--out", str(out)]
         if end is not None:
             cmd += ["--end", str(end)]
+        if ego is not None:
+            cmd += ["--ego", ego]
         if planner == "sumo":
             cmd += ["--planner", "sumo"]
         env = dict(os.environ)
@@ -81,7 +102,7 @@ def run_once(config: Path, end: float | None, planner: str, source: Path | None)
     timing = summary.get("timing", {})
     ticks = max(int(timing.get("sumo_ticks", 0)), 1)
     sim = summary["simulated_duration_s"]
-    row = {"rtf": summary["real_time_factor"], "sim_s": sim}
+    row = {"rtf": summary["real_time_factor"], "sim_s": sim, "step_s": sim / ticks}
     loop = sum(timing.get(k, 0.0) for k in ("ego", "sumo_io", "sumo_step", "perception",
                                             "logging", "contacts"))  # fmt: skip
     row["rtf_loop"] = sim / loop if loop > 0 else float("nan")
@@ -106,11 +127,11 @@ def run_once(config: Path, end: float | None, planner: str, source: Path | None)
 
 def bench(configs, repeats: int, source: Path | None, floor: bool) -> dict[str, dict]:
     results = {}
-    for name, config, end in configs:
+    for name, config, end, *ego in configs:
         for planner in ("apf", "sumo") if floor else ("apf",):
             rows = []
             for i in range(repeats):
-                rows.append(run_once(config, end, planner, source))
+                rows.append(run_once(config, end, planner, source, *ego))
                 print(f"  {name:8s} {planner:4s} run {i + 1}/{repeats}: "
                       f"RTF {rows[-1]['rtf']:.1f}", file=sys.stderr, flush=True)  # fmt: skip
             results[f"{name}/{planner}"] = pd.DataFrame(rows).median().to_dict()
@@ -165,6 +186,85 @@ def scaling(counts=(10, 50, 200), cycles: int = 200) -> dict[int, dict]:
             plan.append(t3 - t2)
         out[n] = {"frenet_ms": 1e3 * float(np.median(frenet)),
                   "plan_ms": 1e3 * float(np.median(plan))}  # fmt: skip
+    return out
+
+
+def _synthetic_context(n: int, rng) -> tuple:
+    """A context-subscription result of ``n`` vehicles around an ego on the on-ramp
+    merge's corridor (``ACCEL_LANE``'s route): 9 in 10 on corridor lanes (feeders
+    included), the rest on the exit; SUMO's front-bumper positions and navigation angles
+    from the lanes' shapes. Returns (constants, result dict, ego pose, line, layout,
+    corridor, ego s)."""
+    import libsumo
+    from sumolib.geomhelper import positionAtShapeOffset, rotationAtShapeOffset
+
+    from sumo_apf.sumo.bridge import EgoPose, yaw_to_nav_angle
+    from sumo_apf.sumo.network import read_net, route_geometry
+    from sumo_apf.sumo.session import read_sumocfg
+
+    net = read_net(read_sumocfg(ACCEL_LANE).net_file)
+    route = route_geometry(net, ["ramp", "m1", "m2", "m3", "m4"])
+    corridor = route.corridor
+    others = [ln for e in net.getEdges() for ln in e.getLanes()
+              if ln.getID() not in corridor]  # fmt: skip
+    lanes = [net.getLane(lid) for lid in sorted(corridor.lane_ids()) if not lid.startswith(":")]
+    tc = libsumo.constants
+    results = {}
+    for i in range(n):
+        lane = lanes[rng.integers(len(lanes))] if rng.random() < 0.9 or not others else (
+            others[rng.integers(len(others))])  # fmt: skip
+        pos = float(rng.uniform(0.0, lane.getLength()))
+        shape = lane.getShape()
+        x, y = positionAtShapeOffset(shape, pos)
+        angle = 90.0 - float(np.degrees(rotationAtShapeOffset(shape, pos)))
+        results[f"v{i:03d}"] = {
+            tc.VAR_POSITION: (x, y), tc.VAR_ANGLE: angle % 360.0,
+            tc.VAR_SPEED: float(rng.uniform(10, 30)), tc.VAR_ACCELERATION: 0.0,
+            tc.VAR_LENGTH: 4.6, tc.VAR_WIDTH: 1.8, tc.VAR_LANE_ID: lane.getID(),
+            tc.VAR_LANEPOSITION: pos,
+        }  # fmt: skip
+    s_ego = 0.5 * route.line.length
+    ex, ey = (float(v) for v in route.line.to_cartesian(s_ego, 0.0))
+    yaw = float(route.line.heading(s_ego))
+    results["ego"] = {tc.VAR_POSITION: (ex, ey), tc.VAR_ANGLE: float(yaw_to_nav_angle(yaw))}
+    pose = EgoPose(ex, ey, yaw, 20.0)
+    return tc, results, pose, route.line, route.layout, corridor, s_ego
+
+
+def perception_bench(counts=(30, 50, 100, 200), cycles: int = 300) -> dict[int, dict]:
+    """[ms] per SUMO step of perception (``SumoBridge.neighbours`` with the corridor) and
+    the contact check (``cosim._check_contacts``) against the number of vehicles in range,
+    on synthetic traffic (``_synthetic_context``); medians over ``cycles``."""
+    import time
+    from types import SimpleNamespace
+
+    from sumo_apf import cosim
+    from sumo_apf.config import default_config
+    from sumo_apf.sumo.bridge import SumoBridge
+
+    cfg = default_config()
+    rng = np.random.default_rng(0)
+    out = {}
+    for n in counts:
+        tc, results, pose, line, layout, corridor, s_ego = _synthetic_context(n, rng)
+        api = SimpleNamespace(
+            constants=tc,
+            vehicle=SimpleNamespace(getContextSubscriptionResults=lambda _, r=results: r),
+        )
+        bridge = SumoBridge(api, "ego", cfg.vehicle, cfg.ego.perception_range)
+        tracker = cosim._CollisionTracker()
+        per, con = [], []
+        for k in range(cycles):
+            t0 = time.perf_counter()
+            traffic = bridge.neighbours(line, layout, corridor, s_ego)
+            t1 = time.perf_counter()
+            cosim._check_contacts(0.05 * k, pose, s_ego, 0.0, "keep", traffic, cfg, tracker)
+            t2 = time.perf_counter()
+            per.append(t1 - t0)
+            con.append(t2 - t1)
+        out[n] = {"perception_ms": 1e3 * float(np.median(per)),
+                  "contacts_ms": 1e3 * float(np.median(con)),
+                  "on_corridor": int(np.sum(traffic.lane >= 0))}  # fmt: skip
     return out
 
 
@@ -223,7 +323,8 @@ def print_table(results: dict[str, dict]) -> None:
     line("RTF, whole run [x]", "rtf", "{:.1f}")
     line("RTF, tick loop [x]", "rtf_loop", "{:.1f}")
     line("perceived vehicles (mean)", "perceived", "{:.1f}")
-    print("per SUMO step (50 ms) [ms]")
+    line("SUMO step length [s]", "step_s", "{:.2f}")
+    print("per SUMO step [ms]")
     for key, label in STAGES:
         line(f"  {label}", key)
     print("latency [ms]")
@@ -248,6 +349,27 @@ def main(argv=None) -> int:
                     "synthetic vehicles (in process)")  # fmt: skip
     ap.add_argument("--qp-floor", action="store_true",
                     help="also time each QP solver alone on the recorded QPs")  # fmt: skip
+    ap.add_argument(
+        "--roads",
+        action="store_true",
+        help="also bench the real networks (on-ramp merge, SUMO's shipped ramp)",
+    )
+    ap.add_argument(
+        "--network",
+        action="append",
+        default=[],
+        metavar="CFG[:EGO]",
+        help="also bench this .sumocfg with its ego (default id: ego); repeatable",
+    )
+    ap.add_argument(
+        "--perception",
+        nargs="+",
+        type=int,
+        default=None,
+        metavar="N",
+        help="also time perception + contact check with N synthetic vehicles "
+        "on a real corridor (in process)",
+    )
     ap.add_argument("--json", type=Path, default=None, help="write the medians here")
     args = ap.parse_args(argv)
 
@@ -258,9 +380,15 @@ def main(argv=None) -> int:
     configs = [(p.stem.removeprefix("paper_"), p, None) for p in paper]
     if not args.no_dense:
         configs.append((DENSE[0], DENSE[1], args.dense_end))
+    if args.roads:
+        configs += [(name, where(), None, ego) for name, where, ego in ROADS]
+    for spec in args.network:
+        cfg_path, _, ego = spec.partition(":")
+        configs.append((Path(cfg_path).stem, Path(cfg_path).resolve(), None, ego or "ego"))
     print(f"machine: {machine()}")
     src = args.source.resolve() if args.source else ROOT
     args.source = src if args.source else None
+    sys.path.insert(0, str(src))  # the in-process modes measure that checkout too
     print(f"source: {src}; medians over {args.repeats} repeats")
     results = bench(configs, args.repeats, args.source, not args.no_floor)
     if results:
@@ -269,6 +397,12 @@ def main(argv=None) -> int:
         print("perceived vehicles -> perception (Frenet + lane) [ms], one planning cycle [ms]")
         for n, row in scaling().items():
             print(f"  {n:4d}: {row['frenet_ms']:.3f}, {row['plan_ms']:.3f}")
+    if args.perception:
+        print("vehicles in range -> perception, contacts, sum [ms per SUMO step] (on corridor)")
+        for n, row in perception_bench(tuple(args.perception)).items():
+            both = row["perception_ms"] + row["contacts_ms"]
+            print(f"  {n:4d}: {row['perception_ms']:.3f}, {row['contacts_ms']:.3f}, "
+                  f"{both:.3f}  ({row['on_corridor']})")  # fmt: skip
     if args.qp_floor:
         from sumo_apf.config import TimingParams
 

@@ -36,6 +36,7 @@ class Corridor:
         self._by_id: dict[str, list[CorridorLane]] = {}
         for ln in lanes:
             self._by_id.setdefault(ln.lane_id, []).append(ln)
+        self._tables = _StretchTables(self._by_id)
 
     def __contains__(self, lane_id: str) -> bool:
         return lane_id in self._by_id
@@ -50,20 +51,76 @@ class Corridor:
         self, lane_ids: list[str], lane_pos: np.ndarray, s_near: float
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """For vehicles on SUMO lanes at lane positions ``lane_pos`` [m]: (s [m] estimate,
-        lane index, on-corridor mask). Off the corridor: s NaN, lane -1. Where a lane is
-        visited twice, the stretch nearest ``s_near`` [m] (the ego's s) is taken."""
-        n = len(lane_ids)
+        lane index, feeder mask). Off the corridor: s NaN, lane -1. Where a lane is
+        visited twice, the stretch nearest ``s_near`` [m] (the ego's s) is taken (the
+        first one on a tie)."""
+        tab = self._tables
+        row = np.fromiter((tab.row.get(lid, -1) for lid in lane_ids), int, len(lane_ids))
+        n = len(row)
         s = np.full(n, np.nan)
         lane = np.full(n, -1, dtype=int)
         feeder = np.zeros(n, dtype=bool)
-        for i, lid in enumerate(lane_ids):
-            options = self._by_id.get(lid)
-            if not options:
-                continue
-            best = None
-            for ln in options:
-                si = float(np.interp(lane_pos[i], ln.pos, ln.s))
-                if best is None or abs(si - s_near) < abs(best[0] - s_near):
-                    best = (si, ln)
-            s[i], lane[i], feeder[i] = best[0], best[1].lane, best[1].feeder
+        on = np.flatnonzero(row >= 0)
+        if not on.size:
+            return s, lane, feeder
+        options = tab.options[row[on]]  # (k, most stretches of one lane id); -1: none
+        pos = np.asarray(lane_pos, float)[on]
+        if options.shape[1] == 1:  # no lane visited twice: one stretch per vehicle
+            best = options[:, 0]
+            s[on] = tab.interp(best, pos)
+        else:  # every vehicle against every stretch of its lane id, the nearest kept
+            cand = tab.interp(np.maximum(options, 0), pos[:, None])
+            gap = np.where(options >= 0, np.abs(cand - s_near), np.inf)
+            pick = np.argmin(gap, axis=1)[:, None]  # the first of equal gaps, as the loop did
+            best = np.take_along_axis(options, pick, 1)[:, 0]
+            s[on] = np.take_along_axis(cand, pick, 1)[:, 0]
+        lane[on] = tab.lane[best]
+        feeder[on] = tab.feeder[best]
         return s, lane, feeder
+
+
+class _StretchTables:
+    """All stretches' (pos, s) samples in flat arrays, so one tick maps every vehicle's
+    lane position to s with whole-array operations (no loop over vehicles).
+
+    ``interp`` does numpy's ``np.interp`` arithmetic on stretch k (the same segment, slope
+    and clamping; at a sample slope x 0 leaves its s), so the results are identical to
+    the loop over stretches it replaces; ``tests/test_corridor.py`` checks that.
+    """
+
+    def __init__(self, by_id: dict[str, list[CorridorLane]]) -> None:
+        stretches = [ln for options in by_id.values() for ln in options]
+        self.row = {lid: i for i, lid in enumerate(by_id)}
+        width = max((len(v) for v in by_id.values()), default=1)
+        self.options = np.full((max(len(by_id), 1), width), -1, dtype=int)
+        k = 0
+        for i, options in enumerate(by_id.values()):
+            self.options[i, : len(options)] = np.arange(k, k + len(options))
+            k += len(options)
+        self.lane = np.array([ln.lane for ln in stretches] or [-1], dtype=int)
+        self.feeder = np.array([ln.feeder for ln in stretches] or [False], dtype=bool)
+        pos = [np.asarray(ln.pos, float) for ln in stretches] or [np.zeros(1)]
+        s = [np.asarray(ln.s, float) for ln in stretches] or [np.full(1, np.nan)]
+        sizes = np.array([len(p) for p in pos])
+        first = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+        last = first + sizes - 1
+        self.pos, self.s = np.concatenate(pos), np.concatenate(s)
+        self.first_pos, self.first_s = self.pos[first], self.s[first]
+        self.last_pos = self.pos[last]
+        # np.interp's slope of each segment; 0 at a stretch's last sample, so a position
+        # clamped there gives exactly that sample's s
+        self.slope = np.zeros_like(self.pos)
+        inner = np.ones(len(self.pos), bool)
+        inner[last] = False
+        nxt = np.flatnonzero(inner) + 1
+        with np.errstate(divide="ignore", invalid="ignore"):
+            self.slope[inner] = (self.s[nxt] - self.s[inner]) / (self.pos[nxt] - self.pos[inner])
+        # complex keys sort by (stretch, pos): one searchsorted finds every segment
+        self.keys = np.repeat(np.arange(len(sizes)), sizes) + 1j * self.pos
+
+    def interp(self, k: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """[m] s at lane position ``x`` on stretch ``k`` (broadcast together)."""
+        xc = np.minimum(np.maximum(x, self.first_pos[k]), self.last_pos[k])
+        j = np.searchsorted(self.keys, k + 1j * xc, side="right") - 1
+        out = self.slope[j] * (xc - self.pos[j]) + self.s[j]
+        return np.where(x < self.first_pos[k], self.first_s[k], out)

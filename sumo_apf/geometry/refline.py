@@ -64,6 +64,12 @@ class _PiecewiseCubic:
         self._breaks_list = self.breaks.tolist()
         self._n_pieces = self.c.shape[1]
         self._coef = np.moveaxis(self.c, 0, -1).reshape(self._n_pieces, 8).tolist()
+        # For ``all``: one gather per call. Searching the interior breaks gives the
+        # clipped piece index directly; the derivative factors are products the
+        # expressions below would form anyway (3 c3, 2 c2, 6 c3: the same floats).
+        self._interior = self.breaks[1:-1]
+        c3, c2, c1, c0 = self.c
+        self._table = np.stack([c3, c2, c1, c0, 3.0 * c3, 2.0 * c2, 6.0 * c3], axis=1)
 
     def piece(self, u: float) -> tuple[float, list[float]]:
         """(u - break, [c3x, c2x, c1x, c0x, c3y, ...]) of the piece holding scalar u."""
@@ -93,14 +99,16 @@ class _PiecewiseCubic:
         return 6.0 * c3 * t + 2.0 * c2
 
     def all(self, u) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Position, first and second derivative at u."""
-        i = np.clip(np.searchsorted(self.breaks, u, side="right") - 1, 0, self.c.shape[1] - 1)
+        """Position, first and second derivative at u (``__call__``'s arithmetic)."""
+        i = np.searchsorted(self._interior, u, side="right")
         t = (np.asarray(u) - self.breaks[i])[..., None]
-        c3, c2, c1, c0 = self.c[0, i], self.c[1, i], self.c[2, i], self.c[3, i]
+        g = self._table[i]
+        c3, c2, c1, c0 = g[..., 0, :], g[..., 1, :], g[..., 2, :], g[..., 3, :]
+        c2x2 = g[..., 5, :]
         return (
             ((c3 * t + c2) * t + c1) * t + c0,
-            (3.0 * c3 * t + 2.0 * c2) * t + c1,
-            6.0 * c3 * t + 2.0 * c2,
+            (g[..., 4, :] * t + c2x2) * t + c1,
+            g[..., 6, :] * t + c2x2,
         )
 
 
@@ -158,6 +166,8 @@ class ReferenceLine:
         n_table = max(int(np.ceil(self.length / _TABLE_SPACING)) + 1, 2)
         self._s_table = np.linspace(0.0, self.length, n_table)
         self._table_xy = self._spline(self._s_table)
+        self._table_x, self._table_y = self._table_xy[:, 0].copy(), self._table_xy[:, 1].copy()
+        self._last_row = len(self._s_table) - 1
         self._tree = cKDTree(self._table_xy)
         self._s_table_list = self._s_table.tolist()
         self._last_point: tuple[float, float, float, float] | None = None  # x, y, s, d
@@ -208,16 +218,18 @@ class ReferenceLine:
     def to_frenet_window(self, x, y, s_lo, s_hi) -> tuple[np.ndarray, np.ndarray]:
         """[m] ``to_frenet`` with each point's s searched only within its [s_lo, s_hi]."""
         px, py, lo, hi = np.broadcast_arrays(*(np.asarray(a, float) for a in (x, y, s_lo, s_hi)))
-        lo, hi = np.clip(lo, 0.0, self.length), np.clip(hi, 0.0, self.length)
+        shape = px.shape
+        px, py, lo, hi = px.ravel(), py.ravel(), lo.ravel(), hi.ravel()  # 1-D: cheap indexing
+        top = self.length
+        lo, hi = np.minimum(np.maximum(lo, 0.0), top), np.minimum(np.maximum(hi, 0.0), top)
         i0 = np.floor(lo / _TABLE_SPACING).astype(int)
         i1 = np.maximum(np.ceil(hi / _TABLE_SPACING).astype(int), i0)
-        width = int(np.max(i1 - i0, initial=0)) + 1
-        idx = np.minimum(i0[..., None] + np.arange(width), i1[..., None])
-        idx = np.minimum(idx, len(self._s_table) - 1)
-        cand = self._table_xy[idx]
-        dist = (cand[..., 0] - px[..., None]) ** 2 + (cand[..., 1] - py[..., None]) ** 2
-        s = self._s_table[np.take_along_axis(idx, np.argmin(dist, -1)[..., None], -1)[..., 0]]
-        return self._newton(np.stack([px, py], axis=-1), s, lo, hi)
+        width = int((i1 - i0).max(initial=0)) + 1
+        idx = np.minimum(np.minimum(i0[:, None] + np.arange(width), i1[:, None]), self._last_row)
+        dist = (self._table_x[idx] - px[:, None]) ** 2 + (self._table_y[idx] - py[:, None]) ** 2
+        s = self._s_table[idx[np.arange(len(idx)), dist.argmin(-1)]]
+        s, d = self._newton(np.stack([px, py], axis=-1), s, lo, hi)
+        return s.reshape(shape), d.reshape(shape)
 
     def _newton_point(self, x: float, y: float, s: float, lo: float, hi: float):
         all_scalar = self._curve.all_scalar
@@ -235,18 +247,24 @@ class ReferenceLine:
         return s, (tx * ey - ty * ex) / math.hypot(tx, ty)
 
     def _newton(self, p: np.ndarray, s: np.ndarray, lo, hi) -> tuple[np.ndarray, np.ndarray]:
+        # Components written out (x * x + y * y is np.sum's value over two) and clips as
+        # maximum / minimum: the same floats in fewer numpy calls (tests/test_geometry.py).
+        px, py = p[..., 0], p[..., 1]
         for _ in range(_NEWTON_ITERATIONS):
             c, d1, d2 = self._curve.all(s)
-            diff = c - p
-            g = np.sum(diff * d1, axis=-1)
-            dg = np.sum(d1 * d1, axis=-1) + np.sum(diff * d2, axis=-1)
-            step = np.where(dg > 1e-9, g / np.where(dg > 1e-9, dg, 1.0), 0.0)
-            s = np.clip(s - np.clip(step, -_TABLE_SPACING, _TABLE_SPACING), lo, hi)
-            if np.all(np.abs(step) < _NEWTON_TOLERANCE):
+            ex, ey = c[..., 0] - px, c[..., 1] - py
+            ax, ay = d1[..., 0], d1[..., 1]
+            g = ex * ax + ey * ay
+            dg = (ax * ax + ay * ay) + (ex * d2[..., 0] + ey * d2[..., 1])
+            ok = dg > 1e-9
+            step = np.where(ok, g / np.where(ok, dg, 1.0), 0.0)
+            clipped = np.minimum(np.maximum(step, -_TABLE_SPACING), _TABLE_SPACING)
+            s = np.minimum(np.maximum(s - clipped, lo), hi)
+            if (np.abs(step) < _NEWTON_TOLERANCE).all():
                 break
-        diff = p - self._spline(s)
-        t = self._d1(s)
-        d = (t[..., 0] * diff[..., 1] - t[..., 1] * diff[..., 0]) / np.hypot(t[..., 0], t[..., 1])
+        c, t, _ = self._curve.all(s)
+        ex, ey = px - c[..., 0], py - c[..., 1]
+        d = (t[..., 0] * ey - t[..., 1] * ex) / np.hypot(t[..., 0], t[..., 1])
         return s, d
 
     def position(self, s: np.ndarray | float) -> np.ndarray:

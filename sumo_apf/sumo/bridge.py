@@ -250,7 +250,10 @@ class SumoBridge:
             [r[lane_v] for r in rows], table[:, 7] - 0.5 * table[:, 5], s_ego
         )
         on = lane >= 0
-        s, d = line.to_frenet(x, y)  # other roads: for contacts and logs only
+        s, d = np.empty_like(x), np.empty_like(x)
+        off = ~on
+        if off.any():  # other roads: for contacts and logs only (the rest is set below)
+            s[off], d[off] = line.to_frenet(x[off], y[off])
         mine = on & ~feeder
         if mine.any():
             s_w, d_w = line.to_frenet_window(

@@ -1,0 +1,66 @@
+"""Corridor.locate (whole-array) against the straightforward loop it replaced."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sumo_apf.geometry.corridor import Corridor, CorridorLane
+
+
+def _reference_locate(corridor: Corridor, lane_ids, lane_pos, s_near):
+    """The per-vehicle loop: np.interp on every stretch, the nearest to s_near first."""
+    n = len(lane_ids)
+    s, lane, feeder = np.full(n, np.nan), np.full(n, -1, dtype=int), np.zeros(n, dtype=bool)
+    for i, lid in enumerate(lane_ids):
+        best = None
+        for ln in corridor.stretches(lid):
+            si = float(np.interp(lane_pos[i], ln.pos, ln.s))
+            if best is None or abs(si - s_near) < abs(best[0] - s_near):
+                best = (si, ln)
+        if best is not None:
+            s[i], lane[i], feeder[i] = best[0], best[1].lane, best[1].feeder
+    return s, lane, feeder
+
+
+def _random_corridor(rng) -> Corridor:
+    lanes = []
+    for k in range(rng.integers(1, 7)):
+        for _ in range(rng.integers(1, 4)):  # a lane the route visits up to three times
+            m = int(rng.integers(1, 12))
+            step = np.where(rng.random(m) < 0.15, 0.0, rng.uniform(0.1, 30.0, m))
+            pos = np.cumsum(step) - rng.uniform(0.0, 5.0)  # repeated samples included
+            s = rng.uniform(0.0, 800.0) + np.cumsum(rng.uniform(0.05, 35.0, m))
+            lanes.append(CorridorLane(f"e{k}_0", int(rng.integers(0, 3)), pos, s,
+                                      bool(rng.random() < 0.3)))  # fmt: skip
+    return Corridor(lanes)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_locate_is_identical_to_the_loop_over_vehicles(seed):
+    rng = np.random.default_rng(seed)
+    corridor = _random_corridor(rng)
+    known = sorted(corridor.lane_ids())
+    n = int(rng.integers(0, 60))
+    ids = [known[rng.integers(len(known))] if rng.random() < 0.8 else "other_0"
+           for _ in range(n)]  # fmt: skip
+    stretch = [corridor.stretches(i) for i in ids]
+    pos = rng.uniform(-10.0, 300.0, n)
+    # exact knots, both ends and beyond, and ties between stretches
+    for i in range(n):
+        if stretch[i] and rng.random() < 0.3:
+            pos[i] = rng.choice(stretch[i][0].pos)
+    s_near = float(rng.uniform(0.0, 900.0))
+    got = corridor.locate(ids, pos, s_near)
+    want = _reference_locate(corridor, ids, pos, s_near)
+    for g, w in zip(got, want, strict=True):
+        np.testing.assert_array_equal(g, w)
+        assert g.dtype == w.dtype
+
+
+def test_locate_takes_the_first_stretch_on_a_tie():
+    pos = np.array([0.0, 10.0])
+    corridor = Corridor([CorridorLane("a_0", 0, pos, np.array([0.0, 10.0])),
+                         CorridorLane("a_0", 1, pos, np.array([20.0, 30.0]))])  # fmt: skip
+    s, lane, _ = corridor.locate(["a_0"], np.array([0.0]), 10.0)
+    assert s[0] == 0.0 and lane[0] == 0

@@ -1,0 +1,75 @@
+"""The projection's whole-array code against the plain numpy it replaced, bit for bit."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sumo_apf.geometry import refline as R  # noqa: N812 (short name for many uses)
+
+
+def _reference_all(curve, u):
+    i = np.clip(np.searchsorted(curve.breaks, u, side="right") - 1, 0, curve.c.shape[1] - 1)
+    t = (np.asarray(u) - curve.breaks[i])[..., None]
+    c3, c2, c1, c0 = curve.c[0, i], curve.c[1, i], curve.c[2, i], curve.c[3, i]
+    return (((c3 * t + c2) * t + c1) * t + c0, (3.0 * c3 * t + 2.0 * c2) * t + c1,
+            6.0 * c3 * t + 2.0 * c2)  # fmt: skip
+
+
+def _reference_newton(line, p, s, lo, hi):
+    for _ in range(R._NEWTON_ITERATIONS):
+        c, d1, d2 = _reference_all(line._curve, s)
+        diff = c - p
+        g = np.sum(diff * d1, axis=-1)
+        dg = np.sum(d1 * d1, axis=-1) + np.sum(diff * d2, axis=-1)
+        step = np.where(dg > 1e-9, g / np.where(dg > 1e-9, dg, 1.0), 0.0)
+        s = np.clip(s - np.clip(step, -R._TABLE_SPACING, R._TABLE_SPACING), lo, hi)
+        if np.all(np.abs(step) < R._NEWTON_TOLERANCE):
+            break
+    diff = p - line._curve(s, 0)
+    t = line._curve(s, 1)
+    return s, (t[..., 0] * diff[..., 1] - t[..., 1] * diff[..., 0]) / np.hypot(t[..., 0], t[..., 1])
+
+
+def _reference_window(line, x, y, s_lo, s_hi):
+    px, py, lo, hi = np.broadcast_arrays(*(np.asarray(a, float) for a in (x, y, s_lo, s_hi)))
+    lo, hi = np.clip(lo, 0.0, line.length), np.clip(hi, 0.0, line.length)
+    i0 = np.floor(lo / R._TABLE_SPACING).astype(int)
+    i1 = np.maximum(np.ceil(hi / R._TABLE_SPACING).astype(int), i0)
+    width = int(np.max(i1 - i0, initial=0)) + 1
+    idx = np.minimum(np.minimum(i0[..., None] + np.arange(width), i1[..., None]),
+                     len(line._s_table) - 1)  # fmt: skip
+    cand = line._table_xy[idx]
+    dist = (cand[..., 0] - px[..., None]) ** 2 + (cand[..., 1] - py[..., None]) ** 2
+    s = line._s_table[np.take_along_axis(idx, np.argmin(dist, -1)[..., None], -1)[..., 0]]
+    return _reference_newton(line, np.stack([px, py], axis=-1), s, lo, hi)
+
+
+def _random_line(rng) -> R.ReferenceLine:
+    heading = np.cumsum(rng.normal(0.0, 0.25, 40))
+    pts = np.cumsum(np.stack([np.cos(heading), np.sin(heading)], -1) * 8.0, axis=0)
+    return R.ReferenceLine(pts, position_noise=float(rng.choice([0.0, 0.003])))
+
+
+@pytest.mark.parametrize("seed", range(15))
+def test_projection_is_bitwise_the_reference(seed):
+    rng = np.random.default_rng(seed)
+    line = _random_line(rng)
+    n = int(rng.integers(1, 80))
+    s_true = rng.uniform(-20.0, line.length + 20.0, n)  # beyond both ends too
+    x, y = line.to_cartesian(np.clip(s_true, 0, line.length), rng.uniform(-8, 8, n))
+    u = rng.uniform(-5.0, line.length + 5.0, (n, 3))
+    for got, want in zip(line._curve.all(u), _reference_all(line._curve, u), strict=True):
+        np.testing.assert_array_equal(got, want)
+    lo, hi = s_true - rng.uniform(0, 20, n), s_true + rng.uniform(-5, 20, n)  # hi < lo too
+    for got, want in zip(line.to_frenet_window(x, y, lo, hi),
+                         _reference_window(line, x, y, lo, hi), strict=True):  # fmt: skip
+        np.testing.assert_array_equal(got, want)
+    _, idx = line._tree.query(np.stack([x, y], -1))
+    p = np.stack([x, y], -1)
+    for got, want in zip(line.to_frenet(x, y),
+                         _reference_newton(line, p, line._s_table[idx], 0.0, line.length),
+                         strict=True):  # fmt: skip
+        np.testing.assert_array_equal(got, want)
+    sw, dw = line.to_frenet_window(x.reshape(-1, 1), y.reshape(-1, 1), lo[:, None], hi[:, None])
+    assert sw.shape == (n, 1) and dw.shape == (n, 1)
