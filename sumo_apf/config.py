@@ -209,6 +209,15 @@ class StrategyParams:
 
 
 @dataclass(frozen=True)
+class PlannerParams:
+    """Obstacle prediction (``sumo_apf/prediction_obstacles.py``); not the paper's, which
+    places the TO where it is now ("none", the default: the paper's results unchanged)."""
+
+    prediction: str = "none"  # "none" | "cv" | "ca" | "lane"
+    horizon: float = 3.0  # [s] how far ahead a cut-in or a braking leader is foreseen
+
+
+@dataclass(frozen=True)
 class BaselineParams:
     """The paper's comparison method of scenario 5 (ref [21], "standard method").
 
@@ -403,6 +412,7 @@ class SimConfig:
     apf: ApfParams = field(default_factory=ApfParams)
     speed: SpeedPlanParams = field(default_factory=SpeedPlanParams)
     strategy: StrategyParams = field(default_factory=StrategyParams)
+    planner: PlannerParams = field(default_factory=PlannerParams)
     road: RoadParams = field(default_factory=RoadParams)
     emergency: EmergencyParams = field(default_factory=EmergencyParams)
     metrics: MetricsParams = field(default_factory=MetricsParams)
@@ -502,6 +512,11 @@ def _validate(cfg: SimConfig) -> None:
         raise ConfigError(
             f"strategy.passing_sides = {cfg.strategy.passing_sides!r}: expected 'left', "
             "'right', 'left,right' or 'right,left'"
+        )
+    if cfg.planner.prediction not in ("none", "cv", "ca", "lane"):
+        raise ConfigError(
+            f"planner.prediction = {cfg.planner.prediction!r}: expected 'none', 'cv', 'ca' "
+            "or 'lane'"
         )
     if cfg.qp.solver not in ("daqp", "clarabel"):
         raise ConfigError(f"qp.solver = {cfg.qp.solver!r}: expected 'daqp' or 'clarabel'")

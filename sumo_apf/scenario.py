@@ -28,6 +28,10 @@ Obstacles are real SUMO vehicles: SUMO's traffic sees them, only their speed is 
     at = 3.0                 # [s] simulation time the change starts
     to_kmh = 35.0
     over = 1.5               # [s] linear ramp duration
+    [[obstacles.lane_changes]]
+    at = 4.0                 # [s] simulation time the change starts
+    to_lane = 1              # target lane, 0 = rightmost
+    duration = 3.0           # [s] of the lateral move (0: SUMO's instant change)
 
     [config]                 # optional dotted-path overrides of sumo_apf.config
     "strategy.target_horizon" = 100.0
@@ -50,6 +54,7 @@ from sumo_apf.sumo.session import read_sumocfg
 KMH = 1.0 / 3.6
 PLANNER_NAMES = ("apf", "standard", "sumo", "lane-keep")
 _OBSTACLE_TYPE = "scripted"
+_LANE_REQUEST_MARGIN = 1.0  # [s] a scripted lane-change request outlasts its move by this
 
 
 @dataclass(frozen=True)
@@ -57,6 +62,13 @@ class SpeedChange:
     at: float  # [s]
     to: float  # [m/s]
     over: float  # [s]
+
+
+@dataclass(frozen=True)
+class LaneChange:
+    at: float  # [s]
+    to_lane: int  # [-]
+    duration: float  # [s] of the lateral move
 
 
 @dataclass(frozen=True)
@@ -68,6 +80,7 @@ class ObstacleSpec:
     length: float  # [m]
     width: float  # [m]
     changes: tuple[SpeedChange, ...] = ()
+    lane_changes: tuple[LaneChange, ...] = ()
 
     def speed_at(self, t: float) -> float:
         """[m/s] scripted speed at simulation time t: piecewise-linear ramps."""
@@ -109,14 +122,16 @@ _SCHEMA: dict[str, dict[str, tuple[type, ...]]] = {
             "desired_speed_kmh": (int, float)},
     "obstacles": {"id": (str,), "lane": (int,), "distance": (int, float),
                   "speed_kmh": (int, float), "length": (int, float), "width": (int, float),
-                  "speed_changes": (list,)},
+                  "speed_changes": (list,), "lane_changes": (list,)},
     "speed_changes": {"at": (int, float), "to_kmh": (int, float), "over": (int, float)},
+    "lane_changes": {"at": (int, float), "to_lane": (int,), "duration": (int, float)},
 }  # fmt: skip
 _REQUIRED = {
     "scenario": ("network", "end"),
     "ego": ("lane", "position", "speed_kmh"),
     "obstacles": ("lane", "distance", "speed_kmh"),
     "speed_changes": ("at", "to_kmh"),
+    "lane_changes": ("at", "to_lane"),
 }
 
 
@@ -147,6 +162,21 @@ def _non_negative(path: Path, key: str, value: float) -> float:
     if value < 0:
         raise InputError(f"{path}: {key} = {value}: expected a value >= 0")
     return float(value)
+
+
+def _lane_changes(path: Path, where: str, raw: list) -> tuple[LaneChange, ...]:
+    """An obstacle's scripted lane changes, by start time."""
+    out = []
+    for j, rc in enumerate(raw):
+        key = f"{where}.lane_changes[{j}]"
+        c = _check_table(path, key, rc, "lane_changes")
+        if c["to_lane"] < 0:
+            raise InputError(f"{path}: {key}.to_lane = {c['to_lane']}: expected a lane >= 0")
+        out.append(LaneChange(
+            _non_negative(path, f"{key}.at", c["at"]), c["to_lane"],
+            _non_negative(path, f"{key}.duration", c.get("duration", 0.0)),
+        ))  # fmt: skip
+    return tuple(sorted(out, key=lambda c: c.at))
 
 
 def read_toml(path: Path) -> dict:
@@ -199,6 +229,7 @@ def load_scenario(path: Path) -> Scenario:
                 _non_negative(path, f"{where}.speed_changes[{j}].to_kmh", c["to_kmh"]) * KMH,
                 _non_negative(path, f"{where}.speed_changes[{j}].over", c.get("over", 0.0)),
             ))  # fmt: skip
+        lane_changes = _lane_changes(path, where, ob.get("lane_changes", []))
         obstacles.append(ObstacleSpec(
             id=ob.get("id", f"obstacle{i}"),
             lane=ob["lane"],
@@ -207,6 +238,7 @@ def load_scenario(path: Path) -> Scenario:
             length=_non_negative(path, f"{where}.length", ob.get("length", 4.6)),
             width=_non_negative(path, f"{where}.width", ob.get("width", 1.8)),
             changes=tuple(sorted(changes, key=lambda c: c.at)),
+            lane_changes=lane_changes,
         ))  # fmt: skip
     ids = [o.id for o in obstacles]
     if len(set(ids)) < len(ids) or "ego" in ids:
@@ -273,6 +305,8 @@ def write_sumo_files(scenario: Scenario, folder: Path) -> Path:
     place = _Placer(net, route, scenario.path)
     for ob in scenario.obstacles:
         edges, pos = place(scenario.ego_position + ob.distance, ob.id, ob.lane)
+        for c in ob.lane_changes:  # its target lanes exist where it starts
+            place(scenario.ego_position + ob.distance, f"{ob.id} lane_changes.to_lane", c.to_lane)
         veh = ET.SubElement(root, "vehicle", id=ob.id, type=f"scn_{ob.id}", depart="0",
                             departLane=str(ob.lane), departPos=f"{pos}",
                             departSpeed=f"{ob.speed}", insertionChecks="none")  # fmt: skip
@@ -298,9 +332,20 @@ def write_sumo_files(scenario: Scenario, folder: Path) -> Path:
     ET.SubElement(tm, "begin", value="0")
     ET.SubElement(tm, "end", value=f"{scenario.end}")
     ET.SubElement(tm, "step-length", value=f"{net_cfg.step_length}")
+    duration = _lane_change_duration(scenario)
+    if duration > 0:
+        # SUMO's simple continuous lane change: lateral moves take time, not one step
+        proc = ET.SubElement(cfg, "processing")
+        ET.SubElement(proc, "lanechange.duration", value=f"{duration}")
     out = folder / "scenario.sumocfg"
     _write(cfg, out)
     return out
+
+
+def _lane_change_duration(scenario: Scenario) -> float:
+    """[s] SUMO's global lane-change duration: the longest scripted one (each change sets
+    its own lateral speed, ``SpeedScripts``); 0 (instant) when none is scripted."""
+    return max((c.duration for ob in scenario.obstacles for c in ob.lane_changes), default=0.0)
 
 
 def _check_speeds(scenario: Scenario, limit: float) -> None:
@@ -342,11 +387,13 @@ def _write(root: ET.Element, path: Path) -> str:
 
 
 class SpeedScripts:
-    """Applies the obstacles' scripted speeds each SUMO step (SUMO's own control off)."""
+    """Applies the obstacles' scripted speeds and lane changes each SUMO step (SUMO's own
+    control off: lane-change mode 0 still executes TraCI's changeLane requests)."""
 
     def __init__(self, obstacles: tuple[ObstacleSpec, ...]) -> None:
         self.obstacles = obstacles
         self._taken: set[str] = set()
+        self._started: set[tuple[str, int]] = set()  # (obstacle id, lane-change index)
 
     def apply(self, api, t_next: float) -> None:
         """Set every present obstacle's speed for the step that ends at ``t_next``."""
@@ -359,3 +406,17 @@ class SpeedScripts:
                 api.vehicle.setLaneChangeMode(ob.id, 0)
                 self._taken.add(ob.id)
             api.vehicle.setSpeed(ob.id, ob.speed_at(t_next))
+            self._change_lanes(api, ob, t_next)
+
+    def _change_lanes(self, api, ob: ObstacleSpec, t_next: float) -> None:
+        """Request each scripted change once its time has come, at the lateral speed
+        that crosses one lane in its duration."""
+        for k, c in enumerate(ob.lane_changes):
+            if t_next < c.at or (ob.id, k) in self._started:
+                continue
+            self._started.add((ob.id, k))
+            if c.duration > 0:
+                width = api.lane.getWidth(api.vehicle.getLaneID(ob.id))
+                api.vehicle.setMaxSpeedLat(ob.id, width / c.duration)
+            # the request holds until the move is done (SUMO drops it after this long)
+            api.vehicle.changeLane(ob.id, c.to_lane, c.duration + _LANE_REQUEST_MARGIN)

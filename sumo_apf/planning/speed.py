@@ -13,7 +13,9 @@ point mass; ``SpeedPlan.s`` is the distance the ego travels from where it is now
 Other vehicles are predicted with constant acceleration, speed clamped at 0 (a braking
 car stops, never reverses). A measured acceleration is used only when it makes the
 other vehicle more dangerous (a car ahead braking, a car behind speeding up); the
-helpful direction is taken as 0, since nothing guarantees it lasts 5 s.
+helpful direction is taken as 0, since nothing guarantees it lasts 5 s. With obstacle
+prediction on (``planner.prediction``, ``sumo_apf/prediction_obstacles.py``) the caller
+passes the accelerations its mode predicts (0 for cv / lane) and they are used as given.
 """
 
 from __future__ import annotations
@@ -86,6 +88,9 @@ class OtherVehicles:
     # True: the ego ends up behind it; None: whoever is ahead now (rel_s >= 0). A merge
     # may choose to let a vehicle that is behind now pass first.
     stay_behind: np.ndarray | None = None
+    # True: ``accel`` is the caller's prediction, used in both directions; False: only
+    # the dangerous direction of the measured acceleration (module docstring)
+    accel_as_given: bool = False
 
     @classmethod
     def none(cls) -> OtherVehicles:
@@ -327,6 +332,9 @@ class LaneChangeSpeedPlanner:
         if rel_s.size > self.capacity:
             self._build(max(2 * self.capacity, rel_s.size))
 
+        if not others.accel_as_given:
+            # the measured acceleration only where it makes the vehicle more dangerous
+            accel = np.where(behind, np.minimum(accel, 0.0), np.maximum(accel, 0.0))
         v0 = max(float(v0), 0.0)
         a0 = min(max(float(a0), self.a_min), self.a_max)
         t, p = self.t, self.params
@@ -408,9 +416,7 @@ class LaneChangeSpeedPlanner:
         # other vehicle behind the ego (a parked car behind needs no 30 m gap).
         follower_speed = np.where(ahead, v0, np.maximum(speed, 0.0))[:, None]
         s_e = t_h * follower_speed + d_0
-        # the measured acceleration only where it makes the vehicle more dangerous
-        a_eff = np.where(ahead, np.minimum(accel, 0.0), np.maximum(accel, 0.0))
-        disp, _ = predict_constant_accel(speed, a_eff, self.t[1:])
+        disp, _ = predict_constant_accel(speed, accel, self.t[1:])
         s_i = rel_s[:, None] + disp  # [m] (m, N) other's centre, from the ego's start
         half = 0.5 * length[:, None]
         bound_behind = s_i - half - veh.cg_to_front - s_e  # s_e(k) <= this
@@ -623,6 +629,7 @@ class CarFollowingMpc:
         v_lead: float = 0.0,
         a_lead: float = 0.0,
         v_desired: float | None = None,
+        accel_as_given: bool = False,
     ) -> SpeedPlan:
         """Follow a leader ``gap`` [m] ahead (bumper to bumper) at v_lead [m/s], a_lead
         [m/s^2], never faster than v_desired (default ``params.max_speed``); with
@@ -635,10 +642,10 @@ class CarFollowingMpc:
         if not _finite(v_ego, a_ego, gap, v_lead, a_lead, v_cap):
             return _failed(self.t, "NonFinite", 0.0)
         v_cap = min(max(float(v_cap), 0.0), self.params.max_speed)
-        # the leader's acceleration only if it brakes (see the module docstring)
-        disp, v_obs = predict_constant_accel(
-            np.array([float(v_lead)]), np.array([min(float(a_lead), 0.0)]), self.t
-        )
+        # the leader's acceleration only if it brakes, unless the caller predicted it
+        # (see the module docstring)
+        a_obs = float(a_lead) if accel_as_given else min(float(a_lead), 0.0)
+        disp, v_obs = predict_constant_accel(np.array([float(v_lead)]), np.array([a_obs]), self.t)
         return self._solve(float(v_ego), float(a_ego), float(gap), disp[0], v_obs[0], v_cap, True)
 
     def cruise(self, v_ego: float, a_ego: float, v_desired: float) -> SpeedPlan:

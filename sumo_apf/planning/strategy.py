@@ -10,6 +10,12 @@ Each planning cycle:
    with the target lane's vehicles as constraints. Feasible: commit (flag 1).
 4. No TO, or no feasible change: keep the lane, following the leader (car-following
    MPC) or cruising at the desired speed.
+
+With obstacle prediction (``planner.prediction`` other than "none", not the paper's):
+a vehicle predicted to enter a lane within ``planner.horizon`` counts as in it (a cut-in
+is a leader before it crosses); a leader is a TO if it will be slower by then (a braking
+one); the GDM places the TO where it will be when the ego reaches it; and the speed
+QPs predict the others with the mode's accelerations (``prediction_obstacles``).
 """
 
 from __future__ import annotations
@@ -36,10 +42,12 @@ from sumo_apf.planning.speed import (
     SpeedPlan,
     speed_along,
 )
+from sumo_apf.prediction_obstacles import PredictedTraffic, meeting_time, predict
 from sumo_apf.reference import PlanInfo, ReferenceTrajectory
 
 _BACK = 10.0  # [m] reference kept behind the ego so the tracker can interpolate around it
 _SPACING = 1.0  # [m] reference sample spacing along s
+_PREDICTION_STEP = 0.1  # [s] time step of the obstacle predictions
 
 
 @dataclass(frozen=True)
@@ -85,6 +93,8 @@ class ApfPlanner:
         self.settling: GdmPath | None = None  # a completed change's path, until its end
         self.lane_changes = 0  # completed
         self.replans = 0  # committed paths dropped because the ego had left them
+        self.prediction = cfg.planner.prediction
+        self.predicted: PredictedTraffic | None = None  # this cycle's; None: "none"
 
     # -- perception helpers -------------------------------------------------------------
 
@@ -96,7 +106,7 @@ class ApfPlanner:
         """Nearest vehicle ahead whose centre is in ``lane``, within the leader range."""
         if not len(traffic):
             return None
-        ahead = (traffic.lane == lane) & (traffic.s > ego.s)
+        ahead = self._in_lane(traffic, lane) & (traffic.s > ego.s)
         if not np.any(ahead):
             return None
         gaps = traffic.s - ego.s - 0.5 * traffic.length - self.cfg.vehicle.cg_to_front
@@ -106,6 +116,32 @@ class ApfPlanner:
             return None
         return Leader(i, traffic.ids[i], float(gaps[i]), float(traffic.speed[i]),
                       float(traffic.accel[i]))  # fmt: skip
+
+    def _in_lane(self, traffic: Neighbours, lane: int) -> np.ndarray:
+        """Vehicles in ``lane`` now or, with prediction, at any time up to its horizon."""
+        now = traffic.lane == lane
+        p = self.predicted
+        if p is None or p.lane.shape[0] != len(traffic):
+            return now
+        return now | np.any(p.lane == lane, axis=1)
+
+    def _predict(self, traffic: Neighbours) -> PredictedTraffic | None:
+        if self.prediction == "none":
+            return None
+        t = np.arange(0.0, self.cfg.planner.horizon + 1e-9, _PREDICTION_STEP)
+        return predict(traffic, t, self.prediction, self.line, self.layout)
+
+    def _predicted_accel(self, accel: np.ndarray) -> np.ndarray:
+        """[m/s^2] the others' accelerations as the mode predicts them (cv, lane: 0)."""
+        return np.asarray(accel, float) * (1.0 if self.prediction == "ca" else 0.0)
+
+    def _decision_speed(self, leader: Leader) -> float:
+        """[m/s] the leader's speed the TO test compares: with prediction, its speed at
+        the horizon (a braking leader is slower before its speed shows it)."""
+        p = self.predicted
+        if p is None or leader.index >= p.v.shape[0]:
+            return leader.speed
+        return min(leader.speed, float(p.v[leader.index, -1]))
 
     def _lane_exists(self, lane: int, s0: float, s1: float) -> bool:
         if lane < 0:
@@ -118,6 +154,7 @@ class ApfPlanner:
     def plan(self, ego: EgoObservation, traffic: Neighbours) -> ReferenceTrajectory:
         if self.lane is None:
             self.lane = ego.lane
+        self.predicted = self._predict(traffic)
         self._drop_a_path_left_behind(ego)
         if self.change is not None:
             target_d = float(self.lane_centre(np.array([ego.s]), self.change.target_lane)[0])
@@ -142,7 +179,7 @@ class ApfPlanner:
         is_target = (
             leader is not None
             and leader.gap < horizon
-            and leader.speed < desired - self.cfg.strategy.slower_margin
+            and self._decision_speed(leader) < desired - self.cfg.strategy.slower_margin
         )
         path_time = speed_time = 0.0
         if is_target:
@@ -221,9 +258,9 @@ class ApfPlanner:
 
     def _lane_change_path(self, ego, traffic, leader: Leader, target_lane: int) -> GdmPath | None:
         i = leader.index
+        s, d, v = self._to_position(ego, traffic, leader)
         obstacle = Obstacle(
-            s=float(traffic.s[i]), d=float(traffic.d[i]), length=float(traffic.length[i]),
-            width=float(traffic.width[i]), speed=float(traffic.speed[i]),
+            s=s, d=d, length=float(traffic.length[i]), width=float(traffic.width[i]), speed=v,
         )  # fmt: skip
         field = HazardField(self.cfg.apf, self.layout, ego.speed, target_lane, (obstacle,))
         slope = float(np.tan(ego.yaw - self.line.heading(ego.s)))
@@ -231,6 +268,16 @@ class ApfPlanner:
         bend = ego.yaw_rate / max(ego.speed, 1.0) - float(self.line.curvature(ego.s))
         path = plan_path(field, ego.s, ego.d, self.cfg.vehicle, slope, bend)
         return path if path.ok else None
+
+    def _to_position(self, ego, traffic, leader: Leader) -> tuple[float, float, float]:
+        """(s [m], d [m], v [m/s]) of the TO for the GDM: now (the paper's, "none"), or
+        where it will be when the ego, at its speed, reaches it (within the horizon)."""
+        i, p = leader.index, self.predicted
+        if p is None or i >= p.s.shape[0]:
+            return float(traffic.s[i]), float(traffic.d[i]), float(traffic.speed[i])
+        t = meeting_time(leader.gap, ego.speed, leader.speed, leader.accel, self.prediction,
+                         self.cfg.planner.horizon)  # fmt: skip
+        return tuple(float(np.interp(t, p.t, x[i])) for x in (p.s, p.d, p.v))
 
     def _merge_speed(self, ego, traffic, path: GdmPath, lane: int) -> tuple[SpeedPlan, tuple]:
         """A merge the road forces (the lane ends): the gap ahead of every follower first,
@@ -263,12 +310,14 @@ class ApfPlanner:
         self, ego, traffic, path: GdmPath, target_lane: int, let_pass: tuple = (),
         enter: float = 0.0, merge: bool = False,
     ) -> SpeedPlan:  # fmt: skip
-        sel = traffic.lane == target_lane
+        sel = self._in_lane(traffic, target_lane)
         rel_s = traffic.s[sel] - ego.s
         ids = [v for v, keep in zip(traffic.ids, sel, strict=True) if keep]
         behind = (rel_s >= 0.0) | np.array([v in let_pass for v in ids], dtype=bool)
+        predicted = self.predicted is not None
+        accel = self._predicted_accel(traffic.accel[sel]) if predicted else traffic.accel[sel]
         others = OtherVehicles(
-            rel_s, traffic.speed[sel], traffic.accel[sel], traffic.length[sel], behind
+            rel_s, traffic.speed[sel], accel, traffic.length[sel], behind, predicted
         )
         # The safety constraints hold while the change lasts (the paper's N_p = S_p / v):
         # up to where the path reaches the target centre, not along its settling tail.
@@ -324,8 +373,13 @@ class ApfPlanner:
         desired = self.road.desired(ego.s, self.lane, self.cfg.ego.desired_speed)
         if leader is None:
             return self.car_following.cruise(ego.speed, ego.accel, desired)
+        if self.predicted is None:
+            return self.car_following.plan(
+                ego.speed, ego.accel, leader.gap, leader.speed, leader.accel, desired
+            )
+        accel = float(self._predicted_accel(np.array([leader.accel]))[0])
         return self.car_following.plan(
-            ego.speed, ego.accel, leader.gap, leader.speed, leader.accel, desired
+            ego.speed, ego.accel, leader.gap, leader.speed, accel, desired, accel_as_given=True
         )
 
     def _reference(
