@@ -231,8 +231,9 @@ def _cmd_hazard_map(args: argparse.Namespace) -> int:
         args = argparse.Namespace(**{**vars(args), "out": tmp, "gui": False, "planner": None})
         request = build_request(args, end=args.at)
         run(request)
-        hazard_map(Path(tmp), request.config, out)
+        _, drawn, _ = hazard_map(Path(tmp), request.config, out)
     print(out)
+    print(f"t = {drawn.t:.2f} s, {drawn.mode}: {drawn.note}")
     return 0
 
 

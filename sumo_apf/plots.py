@@ -21,7 +21,14 @@ from matplotlib.patches import Polygon  # noqa: E402
 from sumo_apf.config import SimConfig, default_config  # noqa: E402
 from sumo_apf.errors import InputError  # noqa: E402
 from sumo_apf.geometry.footprint import corners  # noqa: E402
+from sumo_apf.perception import Neighbours  # noqa: E402
 from sumo_apf.planning.apf import HazardField, Obstacle  # noqa: E402
+from sumo_apf.planning.road_hazards import (  # noqa: E402
+    WALL_PREFIX,
+    is_signal,
+    is_wall,
+    lane_end_walls,
+)
 from sumo_apf.sumo.network import RouteGeometry, read_net, route_geometry  # noqa: E402
 from sumo_apf.sumo.session import read_sumocfg  # noqa: E402
 
@@ -47,31 +54,166 @@ def run_geometry(summary: dict) -> RouteGeometry:
     return route_geometry(net, summary["route_edges"], vclass, kappa)
 
 
-def hazard_map(run_dir: Path, cfg: SimConfig, out: Path, ahead: float = 150.0) -> Path:
-    """The paper's Fig. 3 at the last instant of a run: P_U over the road ahead of the ego."""
-    summary, traj, traffic = load_run(run_dir)
-    geo = run_geometry(summary)
-    ego = traj.iloc[-1]
-    now = traffic[np.isclose(traffic["t"], traffic["t"].max())] if len(traffic) else traffic
-    s_lo, s_hi = ego["s"] - 30.0, ego["s"] + ahead
-    now = now[(now["s"] > s_lo) & (now["s"] < s_hi)]
-    obstacles = tuple(
-        Obstacle(s=r.s, d=r.d, length=r.length, width=r.width, speed=r.speed)
-        for r in now.itertuples()
-    )
-    target = int(geo.layout.clamp_lane(ego["s"], int(ego["lane"]) + 1))
-    field = HazardField(cfg.apf, geo.layout, float(ego["speed"]), target, obstacles)
+@dataclass(frozen=True)
+class PlannerField:
+    """The hazard field the paper's planner builds at one logged tick (Fig. 5's lane-change
+    field: the road, the target lane's attraction and the target obstacle alone)."""
 
-    s = np.linspace(max(s_lo, 0.0), min(s_hi, geo.line.length), 400)
+    field: HazardField
+    t: float  # [s] the tick
+    mode: str  # the planner's mode at the tick ("keep", "follow", "change")
+    target_id: str  # the target obstacle in the field, "" when the road's potential alone
+    note: str  # how the field was rebuilt, for the title
+
+    @property
+    def target_lane(self) -> int:
+        return self.field.target_lane
+
+    @property
+    def obstacle(self) -> Obstacle | None:
+        return self.field.obstacles[0] if self.field.obstacles else None
+
+
+def planner_field(
+    cfg: SimConfig, geo: RouteGeometry, ego: pd.Series, traffic: pd.DataFrame
+) -> PlannerField:
+    """Rebuild ``HazardField(cfg.apf, layout, ego speed, target lane, (TO,))`` as
+    ``ApfPlanner._lane_change_path`` builds it, from one trajectory row ``ego`` (its ``mode``,
+    ``target_id``, ``plan_target_lane``) and ``traffic``, the logged vehicles at that instant.
+
+    Target lane: ``plan_target_lane`` while changing; with a TO but no feasible change
+    ("follow"), the first lane the strategy tries (``_target_lane_tried``). The TO: the
+    logged vehicle ``target_id``, or a lane-end wall rebuilt from the layout as
+    ``road_hazards.lane_end_walls`` places it. Without a TO ("keep"), or with one the logs
+    cannot place (a stop line, a vehicle not logged), the road's potential alone, with the
+    ego's lane as the attracting one: the planner builds no field then, the note says so.
+    """
+    mode, tid = str(ego["mode"]), str(ego["target_id"] or "")
+    lane, speed, s = int(ego["lane"]), float(ego["speed"]), float(ego["s"])
+    road_only = HazardField(cfg.apf, geo.layout, speed, max(lane, 0), ())
+    if not tid:
+        return PlannerField(road_only, float(ego["t"]), mode, "",
+                            "no target obstacle: the road's potential only")  # fmt: skip
+    obstacle = _target_obstacle(cfg, geo, tid, s, speed, traffic)
+    if obstacle is None:
+        why = "a stop line, not logged" if is_signal(tid) else "not in the traffic log"
+        note = f"target obstacle {tid} ({why}): the road's potential only"
+        return PlannerField(road_only, float(ego["t"]), mode, "", note)
+    if mode == "change":
+        target, how = int(ego["plan_target_lane"]), "changing to"
+    else:
+        target, how = _target_lane_tried(cfg, geo, s, lane, tid), "no feasible change to"
+        if target is None:
+            target, how = lane, "no lane to change to; own lane"
+    note = f"{how} lane {target}, target obstacle {tid}"
+    if cfg.planner.prediction != "none":
+        note += f" (drawn where it is; the planner's {cfg.planner.prediction} prediction moves it)"
+    field = HazardField(cfg.apf, geo.layout, speed, target, (obstacle,))
+    return PlannerField(field, float(ego["t"]), mode, tid, note)
+
+
+def _target_obstacle(cfg, geo: RouteGeometry, tid: str, s: float, speed: float,
+                     traffic: pd.DataFrame) -> Obstacle | None:  # fmt: skip
+    """The TO as the planner's field holds it (a vehicle at its logged place, a lane-end
+    wall where the planner places it); None where the logs cannot place it."""
+    if tid.startswith(WALL_PREFIX):
+        walls = lane_end_walls(geo.line, geo.layout, s, speed, Neighbours.empty(), cfg.road,
+                               cfg.ego.perception_range)  # fmt: skip
+        rows = [i for i, w in enumerate(walls.ids) if w == tid]
+        if not rows:
+            return None
+        i = rows[0]
+        return Obstacle(s=float(walls.s[i]), d=float(walls.d[i]), length=float(walls.length[i]),
+                        width=float(walls.width[i]), speed=0.0)  # fmt: skip
+    if is_wall(tid):
+        return None
+    row = traffic[traffic["id"].astype(str) == tid]
+    if row.empty:
+        return None
+    r = row.iloc[0]
+    return Obstacle(s=float(r["s"]), d=float(r["d"]), length=float(r["length"]),
+                    width=float(r["width"]), speed=float(r["speed"]))  # fmt: skip
+
+
+def _target_lane_tried(cfg, geo: RouteGeometry, s: float, lane: int, tid: str) -> int | None:
+    """The first lane ``ApfPlanner._candidate_lanes`` tries: in ``passing_sides`` order, one
+    that exists along the manoeuvre and, away from a lane-end wall, the side the route
+    needs (its traffic checks are left out: a lane they skip would show the field anyway)."""
+    layout = geo.layout
+    reach = np.linspace(s, min(s + cfg.strategy.plan_length, geo.line.length), 20)
+    needed = layout.changes_needed(s, lane)
+    for side in cfg.strategy.passing_sides.split(","):
+        step = 1 if side == "left" else -1
+        k = lane + step
+        if k < 0 or not np.all(layout.has_lane(reach, k)):
+            continue
+        if is_wall(tid) and step * needed <= 0:
+            continue
+        return k
+    return None
+
+
+@dataclass(frozen=True)
+class HazardGrid:
+    """P_U of a ``PlannerField`` sampled on an (s, d) grid, as the hazard map draws it."""
+
+    s: np.ndarray  # [m] (n_d, n_s)
+    d: np.ndarray  # [m]
+    potential: np.ndarray  # [-]
+    on_road: np.ndarray  # bool
+
+
+def hazard_grid(pf: PlannerField, geo: RouteGeometry, s_lo: float, s_hi: float,
+                n_s: int = 400, n_d: int = 120) -> HazardGrid:  # fmt: skip
+    """The field on the road between s_lo and s_hi [m], 0.5 m past both edges."""
+    s = np.linspace(max(s_lo, 0.0), min(s_hi, geo.line.length), n_s)
     right = float(np.min(geo.layout.right_edge(s)))
     left = float(np.max(geo.layout.left_edge(s)))
-    d = np.linspace(right - 0.5, left + 0.5, 120)
+    d = np.linspace(right - 0.5, left + 0.5, n_d)
     S, D = np.meshgrid(s, d)
-    P = field.potential(S, D)
+    return HazardGrid(S, D, pf.field.potential(S, D), geo.layout.on_road(S, D))
+
+
+def _tick(traj: pd.DataFrame, t: float | None) -> pd.Series:
+    """The trajectory row at the last tick at or before t (the run's last without t)."""
+    if t is None:
+        return traj.iloc[-1]
+    before = traj[traj["t"] <= t + 1e-9]
+    if before.empty:
+        raise InputError(f"t = {t:g} s: the run's trajectory starts at {traj['t'].iloc[0]:g} s")
+    return before.iloc[-1]
+
+
+def _traffic_at(traffic: pd.DataFrame, t: float) -> pd.DataFrame:
+    """The logged vehicles of the last SUMO step at or before t (what the plan saw)."""
+    if traffic.empty:
+        return traffic
+    times = traffic["t"].to_numpy()
+    before = times[times <= t + 1e-9]
+    when = before.max() if len(before) else times.min()
+    return traffic[traffic["t"] == when]
+
+
+def hazard_map(
+    run_dir: Path, cfg: SimConfig, out: Path, ahead: float = 150.0, t: float | None = None
+):
+    """The paper's Fig. 3 at an instant of a run (its last tick at or before ``t``; the last
+    without): the planner's own P_U (``planner_field``) over the road ahead of the ego.
+    Returns (the PNG, the PlannerField, the HazardGrid drawn)."""
+    summary, traj, traffic = load_run(run_dir)
+    if traj.empty:
+        raise InputError(f"{run_dir}: the run has no trajectory rows")
+    geo = run_geometry(summary)
+    ego = _tick(traj, t)
+    now = _traffic_at(traffic, float(ego["t"]))
+    pf = planner_field(cfg, geo, ego, now)
+    s_lo, s_hi = ego["s"] - 30.0, ego["s"] + ahead
+    now = now[(now["s"] > s_lo) & (now["s"] < s_hi)]
+    grid = hazard_grid(pf, geo, s_lo, s_hi)
+    S, D, P = grid.s, grid.d, grid.potential
     X, Y = geo.line.to_cartesian(S, D)
     # Colour range from the road itself: the wall beyond the edges would wash it out.
-    on_road = geo.layout.on_road(S, D)
-    vmax = float(np.percentile(P[on_road], 99.5))
+    vmax = float(np.percentile(P[grid.on_road], 99.5))
     aspect = np.clip(np.ptp(Y) / max(np.ptp(X), 1e-9), 0.12, 1.5)
 
     fig, (ax_f, ax_c) = plt.subplots(
@@ -82,14 +224,23 @@ def hazard_map(run_dir: Path, cfg: SimConfig, out: Path, ahead: float = 150.0) -
     mesh = ax_f.pcolormesh(S - ego["s"], D, P, **style)
     ax_f.set_xlabel("s - s_ego [m]")
     ax_f.set_ylabel("d [m]")
-    ax_f.set_title(f"Hazard map P_U at t = {ego['t']:.2f} s (Frenet)")
+    ax_f.set_title(f"The planner's hazard field P_U at t = {pf.t:.2f} s ({pf.mode}): {pf.note}")
+    s_row = S[0]
+    ax_f.plot(s_row - ego["s"], pf.field.target_centre(s_row), color="white", ls="--", lw=0.8,
+              label=f"target lane {pf.target_lane} centre")  # fmt: skip
     for r in now.itertuples():
-        ax_f.add_patch(_box(r.s - ego["s"], r.d, r.length, r.width, "white"))
+        colour = "orange" if str(r.id) == pf.target_id else "white"
+        ax_f.add_patch(_box(r.s - ego["s"], r.d, r.length, r.width, colour))
+    o = pf.obstacle
+    if o is not None and is_wall(pf.target_id):
+        ax_f.add_patch(_box(o.s - ego["s"], o.d, o.length, o.width, "orange"))
     ax_f.add_patch(_box(0.0, ego["d"], cfg.vehicle.length, cfg.vehicle.width, "red"))
+    ax_f.legend(loc="upper right", fontsize="small")
 
     ax_c.pcolormesh(X, Y, P, **style)
     for r in now.itertuples():
-        ax_c.add_patch(Polygon(corners(r.x, r.y, r.yaw, r.length, r.width), color="white"))
+        colour = "orange" if str(r.id) == pf.target_id else "white"
+        ax_c.add_patch(Polygon(corners(r.x, r.y, r.yaw, r.length, r.width), color=colour))
     shift = cfg.vehicle.cg_to_front - 0.5 * cfg.vehicle.length
     ex = ego["x"] + shift * np.cos(ego["yaw"])
     ey = ego["y"] + shift * np.sin(ego["yaw"])
@@ -99,12 +250,13 @@ def hazard_map(run_dir: Path, cfg: SimConfig, out: Path, ahead: float = 150.0) -
     ax_c.set_aspect("equal")
     ax_c.set_xlabel("x [m]")
     ax_c.set_ylabel("y [m]")
-    ax_c.set_title("The same field on the road (network coordinates); ego red")
+    ax_c.set_title("The same field on the road (network coordinates); ego red, target obstacle "
+                   "orange")  # fmt: skip
     fig.colorbar(mesh, ax=[ax_f, ax_c], label="potential P_U [-]", shrink=0.8)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=120)
     plt.close(fig)
-    return out
+    return out, pf, grid
 
 
 def _box(s: float, d: float, length: float, width: float, color: str) -> Polygon:

@@ -9,14 +9,19 @@ import pandas as pd
 import pytest
 from PIL import Image
 
+from sumo_apf.config import default_config, with_overrides
 from sumo_apf.cosim import TRAFFIC_COLUMNS, TRAJECTORY_COLUMNS, RunRequest, run
 from sumo_apf.errors import InputError
+from sumo_apf.planning.apf import HazardField, Obstacle
 from sumo_apf.plots import (
+    _FIGURES,
+    EGO_COLOUR,
     _colour_map,
     _load_runs,
     _paths_figure,
     _snapshot_times,
     animate_run,
+    hazard_map,
     plot_runs,
 )
 from sumo_apf.sumo.network import read_net, route_geometry
@@ -133,6 +138,72 @@ def test_relevant_vehicles_and_snapshot_instants(tmp_path, line, monkeypatch):
     assert 5 <= len(times) <= 8 and np.all(np.diff(times) > 0)
 
 
+def _line(ax, colour, lw=None):
+    """The one line of ``colour`` (and width ``lw``) on ``ax``, as (x, y) arrays."""
+    found = [ln for ln in ax.get_lines()
+             if ln.get_color() == colour and (lw is None or ln.get_linewidth() == lw)]  # fmt: skip
+    assert len(found) == 1, [(ln.get_color(), ln.get_linewidth()) for ln in ax.get_lines()]
+    x, y = found[0].get_data()
+    return np.asarray(x, float), np.asarray(y, float)
+
+
+def test_the_figures_plot_the_runs_values(tmp_path, line):
+    """Each figure's lines hold the logged values in the units of its axis labels."""
+    (run_,) = _load_runs([_make_run(tmp_path / "run", line)], None)
+    colours, times = _colour_map([run_]), _snapshot_times([run_])
+    tj, tr = run_.traj, run_.traffic
+    stopped, fast = colours["stopped"], colours["fast"]
+
+    fig = _FIGURES["speed"]([run_], colours, times)
+    (ax,) = fig.axes
+    t, v = _line(ax, EGO_COLOUR, 1.8)
+    np.testing.assert_allclose(t, tj["t"])
+    np.testing.assert_allclose(v, 3.6 * tj["speed"])  # km/h
+    t, v = _line(ax, fast)
+    np.testing.assert_allclose(v[np.isfinite(v)], 3.6 * 25.0)
+    plt.close(fig)
+
+    fig = _FIGURES["steering"]([run_], colours, times)
+    ax_d, ax_a = fig.axes
+    np.testing.assert_allclose(_line(ax_d, EGO_COLOUR)[1], np.degrees(tj["steer"]))
+    np.testing.assert_allclose(_line(ax_a, EGO_COLOUR)[1], tj["lat_accel"])
+    plt.close(fig)
+
+    fig = _FIGURES["distance"]([run_], colours, times)
+    t, ds = _line(fig.axes[0], stopped)
+    seen = tr[tr["id"] == "stopped"]
+    np.testing.assert_allclose(t, seen["t"])
+    np.testing.assert_allclose(ds, 150.0 - (20.0 + 20.0 * seen["t"].to_numpy()), atol=1e-9)
+    plt.close(fig)
+
+    fig = _FIGURES["paths"]([run_], colours, times)
+    ax_xy, ax_sd = fig.axes[:2]
+    s, d = _line(ax_sd, EGO_COLOUR)
+    np.testing.assert_allclose(s, tj["s"])
+    np.testing.assert_allclose(d, tj["d"])
+    x, y = _line(ax_xy, EGO_COLOUR)
+    np.testing.assert_allclose(x, tj["fx"])
+    np.testing.assert_allclose(y, tj["fy"])
+    s, d = _line(ax_sd, fast)
+    np.testing.assert_allclose(d, 4.0)
+    np.testing.assert_allclose(s, tr.loc[tr["id"] == "fast", "s"])
+    plt.close(fig)
+
+
+def test_overlaid_runs_each_plot_their_own_values(tmp_path, line):
+    """Two runs overlaid: the first solid, the second dashed, each with its own d(s)."""
+    folders = [_make_run(tmp_path / "apf", line), _make_run(tmp_path / "keep", line, change=False)]
+    runs = _load_runs(folders, ["APF", "keep"])
+    fig = _FIGURES["paths"](runs, _colour_map(runs), _snapshot_times(runs))
+    ax_sd = fig.axes[1]
+    egos = {ln.get_linestyle(): ln.get_ydata() for ln in ax_sd.get_lines()
+            if ln.get_color() == EGO_COLOUR}  # fmt: skip
+    np.testing.assert_allclose(egos["-"], runs[0].traj["d"])
+    np.testing.assert_allclose(egos["--"], 0.0)
+    assert np.max(egos["-"]) == pytest.approx(4.0)
+    plt.close(fig)
+
+
 CURVE_EDGES = ["approach", "turn_in", "turn_out", "exit_a", "exit_b"]
 
 
@@ -210,3 +281,73 @@ def test_figures_of_a_real_run(tmp_path):
     for p in plot_runs([out, out], tmp_path / "fig"):
         _assert_png(p)
     assert animate_run(out, tmp_path / "run.gif").stat().st_size > 1000
+
+
+# -- the hazard map: the planner's own field at the instant ---------------------------------
+
+
+def _set_plan(folder: Path, t: float, mode: str, target_id: str, target_lane: int) -> None:
+    """The planner's log at tick t: its mode, target obstacle and (changing) target lane."""
+    traj = pd.read_parquet(folder / "trajectory.parquet")
+    at = np.isclose(traj["t"], t)
+    traj.loc[at, "mode"], traj.loc[at, "target_id"] = mode, target_id
+    traj.loc[at, "plan_target_lane"] = target_lane
+    traj.to_parquet(folder / "trajectory.parquet", index=False)
+
+
+def _on_target_side(grid, obstacle, side: int) -> None:
+    """At the obstacle's s the field's least value on the road lies on ``side`` of it."""
+    j = int(np.argmin(np.abs(grid.s[0] - obstacle.s)))
+    p = np.where(grid.on_road[:, j], grid.potential[:, j], np.inf)
+    d_min = grid.d[int(np.argmin(p)), j]
+    assert side * (d_min - obstacle.d) > 2.0, (d_min, obstacle.d)
+
+
+def _assert_field_values(grid, expected: HazardField) -> None:
+    for i, j in ((0, 0), (10, 57), (60, 200), (61, 201), (90, 333), (119, 399)):
+        s, d = grid.s[i, j], grid.d[i, j]
+        assert grid.potential[i, j] == pytest.approx(float(expected.potential(s, d)), abs=1e-12)
+
+
+def test_hazard_map_draws_the_planners_field_to_the_right(tmp_path, line):
+    """At t = 8 s the ego (s 180 m, left lane 1) changes to the RIGHT lane 0 past 'fast'
+    (s 240 m, lane 1): the field attracts to lane 0 and holds 'fast' alone as its obstacle,
+    although 'far' sorts first and lane 1 + 1 is what the map once drew."""
+    folder = _make_run(tmp_path / "run", line)
+    _set_plan(folder, 8.0, "change", "fast", 0)
+    cfg = default_config()
+    _, pf, grid = hazard_map(folder, cfg, tmp_path / "map.png", t=8.0)
+    assert (pf.mode, pf.target_id, pf.target_lane) == ("change", "fast", 0)
+    assert pf.obstacle == Obstacle(s=240.0, d=4.0, length=4.6, width=1.8, speed=25.0)
+    layout = route_geometry(read_net(NETWORKS / "straight.net.xml"), EDGES).layout
+    _assert_field_values(grid, HazardField(cfg.apf, layout, 20.0, 0, (pf.obstacle,)))
+    _on_target_side(grid, pf.obstacle, side=-1)
+
+
+def test_hazard_map_of_a_follow_tick_draws_the_lane_the_strategy_tries(tmp_path, line):
+    """At t = 2 s (s 60 m, lane 0) behind 'stopped' (s 150 m, lane 0) with no feasible
+    change: the field toward lane 1, the strategy's first side (left), 'stopped' as TO."""
+    folder = _make_run(tmp_path / "run", line)
+    _set_plan(folder, 2.0, "follow", "stopped", -1)
+    cfg = default_config()
+    _, pf, grid = hazard_map(folder, cfg, tmp_path / "map.png", t=2.0)
+    assert (pf.target_id, pf.target_lane) == ("stopped", 1)
+    assert pf.obstacle == Obstacle(s=150.0, d=0.0, length=4.6, width=1.8, speed=0.0)
+    _assert_field_values(grid, HazardField(cfg.apf, pf.field.layout, 20.0, 1, (pf.obstacle,)))
+    _on_target_side(grid, pf.obstacle, side=+1)
+    right_first = with_overrides(cfg, {"strategy.passing_sides": "right,left"})
+    _, pf, _ = hazard_map(folder, right_first, tmp_path / "map.png", t=2.0)
+    assert pf.target_lane == 1  # no lane to the right of lane 0: the left one
+
+
+def test_hazard_map_without_a_target_is_the_road_potential(tmp_path, line):
+    folder = _make_run(tmp_path / "run", line)
+    _set_plan(folder, 5.0, "change", "signal:J3:0", 1)  # a stop line: not in the logs
+    cfg = default_config()
+    for t, why in ((2.0, "no target obstacle"), (5.0, "a stop line")):
+        _, pf, grid = hazard_map(folder, cfg, tmp_path / "map.png", t=t)
+        assert pf.obstacle is None and pf.target_id == "" and why in pf.note
+        assert "road's potential only" in pf.note
+        ego_lane = 0 if t == 2.0 else 1  # d = 0 at 2 s, 2.96 m (lane 1) at 5 s
+        assert pf.target_lane == ego_lane
+        _assert_field_values(grid, HazardField(cfg.apf, pf.field.layout, 20.0, ego_lane))
