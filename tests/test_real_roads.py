@@ -159,3 +159,15 @@ def test_the_ego_takes_its_sumo_vehicles_size_on_the_configured_axles():
     assert small.front_overhang >= 0 and small.cg_to_front < small.length
     with pytest.raises(InputError, match="wheelbase"):
         sized_like(car, SumoVType("toy", "passenger", 2.5, 1.0), "ego")
+
+
+def test_a_lane_that_appears_ahead_is_found_where_it_begins():
+    from sumo_apf.geometry.lanes import LaneLayout, LaneSection
+
+    layout = LaneLayout(
+        [LaneSection(0.0, (3.5,)), LaneSection(200.0, (3.5, 3.5, 3.5), offsets=(0.0, 3.5, 7.0))]
+    )
+    got = layout.next_present(np.array([50.0, 250.0, 50.0, 50.0]), np.array([1, 1, 0, 5]))
+    np.testing.assert_allclose(got, [200.0, 250.0, 50.0, 50.0])
+    # a feeder joining lane 1 is placed at lane 1's centre where it begins, not lane 0's
+    assert layout.centre(got[0], 1) == pytest.approx(3.5)

@@ -21,7 +21,6 @@ import numpy as np
 
 from sumo_apf.errors import GeometryError
 
-
 _BEFORE_END = 0.5  # [m] a lane's end is looked at this far before it
 _MAX_CHAINED_ENDS = 8  # [-] lane ends followed in one changes_needed (a route has few)
 
@@ -119,6 +118,20 @@ class LaneLayout:
         ends merges into its neighbour)."""
         i = self.section_index(s)
         return np.clip(lane, self._lo[i], self._hi[i])
+
+    def next_present(self, s: np.ndarray, lane: np.ndarray) -> np.ndarray:
+        """[m] s itself where ``lane`` exists there, else the start of the next section
+        that has it (s where none ahead does)."""
+        s, lane = np.broadcast_arrays(np.asarray(s, float), np.asarray(lane))
+        i = self.section_index(s)
+        out = s.astype(float).copy()
+        for j in np.flatnonzero(~((self._lo[i] <= lane) & (lane <= self._hi[i]))):
+            ahead = np.flatnonzero(
+                (self._lo <= lane[j]) & (lane[j] <= self._hi) & (self._starts > s[j])
+            )
+            if ahead.size:
+                out[j] = self._starts[ahead[0]]
+        return out
 
     def lane_count(self, s: np.ndarray | float) -> np.ndarray:
         i = self.section_index(s)

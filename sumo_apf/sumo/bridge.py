@@ -263,7 +263,10 @@ class SumoBridge:
             lane[mine] = layout.nearest_lane(s_w, d_w)
         if feeder.any():  # not on the road yet: where it will enter, on the lane it joins
             s[feeder] = s_est[feeder]
-            d[feeder] = layout.centre(s_est[feeder], lane[feeder])
+            # d of the lane it joins where that lane begins (it need not exist at s yet)
+            d[feeder] = layout.centre(
+                layout.next_present(s_est[feeder], lane[feeder]), lane[feeder]
+            )
         return s, d, lane
 
     def collisions(self) -> list[dict]:
