@@ -258,12 +258,40 @@ def test_vectorised_grid_equals_pointwise():
     np.testing.assert_array_equal(f.potential(S[:1], D[:, :1]), pot)
 
 
-def test_potential_components_add_up():
-    f = field_(THREE, obstacles=(car(50.0, 3.5),), target=2)
-    s, d = np.linspace(0, 100, 50), np.linspace(-2, 9, 50)
-    a_s, _ = f.barrier_amplitude(s)
-    a_d, _ = f.lane_profile(s, d)
-    wall, _ = f.edge_wall(s, d)
-    total = a_s * a_d + wall + f.attraction(s, d)[0] + f.repulsion(s, d)[0]
-    np.testing.assert_allclose(f.potential(s, d), total)
-    np.testing.assert_allclose(f.road(s, d), total - f.repulsion(s, d)[0])
+# ------------------------------------------------------------------ P_U, eqs 5-11 by hand
+FLOOR = 0.1 / 0.9  # P_s = P_t / (1 - P_t), eq 11 far from the obstacle
+
+
+@pytest.mark.parametrize(
+    ("s", "d", "expected"),
+    [
+        # two 4 m lanes (edges -2, 6 m, line 2 m), v_h = 10 m/s: S_d = 1.5 * 10 + 5 = 20 m,
+        # S_t = 60 m; TO at (50, 0); target lane 1 (centre 4 m); aim s = 50 + 40 / 2 = 70 m
+        # the TO's centre: A(s) = 0, G = 1 so P_O = 1; P_A = (4 + 20) / 100
+        (50.0, 0.0, 0.0 + (4 + 20) / 100 + 1.0),
+        # 50 m before: A(s) = (50 - 20) / 40 = 0.75 on the lane line (A(d) = P_m = 0.4)
+        (0.0, 2.0, 0.75 * 0.4 + (2 + 70) / 100 + FLOOR),
+        # right lane, 1 m right of its centre (half of the edge's rise: 0.5)
+        (0.0, -1.0, 0.75 * 0.5 + (5 + 70) / 100 + FLOOR),
+        # 80 m past: A(s) = 1; halfway from the left lane's centre to the edge (h = 1)
+        (130.0, 5.0, 1.0 * 0.5 + (1 + 60) / 100 + FLOOR),
+        # 1 m beyond the left edge, at |s - s_o| = S_d: A(s) = 0; W = 10 * 1^2; A(d) = 1
+        (30.0, 7.0, 0.0 + 10.0 + (3 + 40) / 100 + FLOOR),
+        # inside the repulsion: G = exp(-0.005 * 100 - 0.3 * 1) > 2 P_t
+        (40.0, 1.0, 0.0 + (3 + 30) / 100 + (np.exp(-0.8) - 0.1) / 0.9),
+        # a quarter into the ramp, a quarter lane left of the right centre: 0.5 (1 - cos 90deg) 0.4
+        (80.0, 1.0, 0.25 * 0.5 * 0.4 + (3 + 10) / 100 + FLOOR),
+    ],
+)
+def test_potential_is_eqs_5_to_11_at_chosen_points(s, d, expected):
+    f = field_(TWO, speed=10.0, target=1, obstacles=(car(50.0),))
+    assert float(f.potential(s, d)) == pytest.approx(expected, rel=1e-12, abs=1e-12)
+
+
+def test_potential_without_obstacles_is_the_lane_profile_and_attraction():
+    """No TO: A(s) = 1 everywhere, no aim point, P_O = 0 (eq 9 with the lateral term only)."""
+    f = field_(THREE, target=2, obstacles=())
+    # three 3.5 m lanes: edges -1.75, 8.75 m; centres 0, 3.5, 7; target centre 7 m
+    for s, d, expected in ((10.0, 0.0, 7 / 100), (200.0, 1.75, 0.4 + 5.25 / 100),
+                           (5.0, 8.75, 1.0 + 1.75 / 100), (5.0, 7.0, 0.0)):  # fmt: skip
+        assert float(f.potential(s, d)) == pytest.approx(expected, abs=1e-12)

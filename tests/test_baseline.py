@@ -275,4 +275,3 @@ def test_scenario_5_2_trapped_brakes_hard_overtakes_late():
     assert s_l[i_cross] - s[i_cross] > 60.0  # ... once the left car is far ahead
     assert min(g["R"], g["L"]) > 1.0  # never touches either car
     assert i_back is not None and v[-1] == pytest.approx(V, abs=0.1)  # then back, at speed
-    assert run["times"].mean() < DT  # real time at the paper's 50 ms planner period

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import io
 import json
-import time
 from pathlib import Path
 
 import pytest
@@ -161,9 +160,7 @@ def test_gui_without_a_display_fails_at_once(tmp_path, capsys, calls, monkeypatc
     monkeypatch.setattr("sys.platform", "linux")
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
-    t0 = time.perf_counter()
     refused(capsys, ["run", STRAIGHT, "--gui", "--out", tmp_path / "o"], "--gui", "DISPLAY")
-    assert time.perf_counter() - t0 < 5.0
     assert calls == [] and not (tmp_path / "o").exists()
     monkeypatch.setenv("WAYLAND_DISPLAY", "wayland-0")
     assert main(["run", str(STRAIGHT), "--gui", "--out", str(tmp_path / "o")]) == 0

@@ -3,11 +3,11 @@
 Every accepted path must (a) end within 0.1 m of the target centre past the obstacle,
 (b) keep the ego's footprint (4.85 x 1.85 m, centred on the path point) >= 0.5 m
 laterally from the obstacle's footprint while they overlap in s, (c) stay below the
-anti-slip curvature mu g / v^2 (eq 16), and (d) have s strictly increasing.
+anti-slip curvature the smoothing enforces, lateral_accel_share * mu g / v^2 (eq 16 with
+its margin), and (d) have s strictly increasing.
 """
 
 import dataclasses
-import time
 
 import numpy as np
 import pytest
@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 from sumo_apf.config import GRAVITY, ApfParams, VehicleParams
 from sumo_apf.geometry.lanes import LaneLayout, LaneSection
 from sumo_apf.geometry.refline import ReferenceLine
+from sumo_apf.planning import gdm
 from sumo_apf.planning.apf import HazardField, Obstacle
 from sumo_apf.planning.gdm import Descent, GdmPath, descend, plan_path
 
@@ -57,8 +58,8 @@ def assert_path_ok(path: GdmPath, f: HazardField, o: Obstacle, speed: float, veh
     assert abs(path.d[-1] - f.target_centre(path.s[-1])) < 0.1
     # (b) clearance
     assert lateral_gap(path, o, veh) >= P.lateral_clearance - 1e-6
-    # (c) anti-slip bound of eq 16
-    limit = veh.friction * GRAVITY / speed**2
+    # (c) anti-slip bound of eq 16 with the margin the smoothing QP enforces
+    limit = P.lateral_accel_share * veh.friction * GRAVITY / speed**2
     assert np.max(np.abs(path.curvature())) < limit
 
 
@@ -200,22 +201,35 @@ def test_infeasible_emergency_is_flagged():
 
 
 def test_low_friction_bounds_the_curvature():
-    wet = dataclasses.replace(VEH, friction=0.3)
-    f = HazardField(P, TWO, V_S1, 1, (obstacle(80.0),))
+    """mu = 0.2, TO 60 m ahead at 70 km/h: the change needs the whole of 0.8 mu g (the bound
+    binds), and no more."""
+    wet = dataclasses.replace(VEH, friction=0.2)
+    o = obstacle(60.0)
+    f = HazardField(P, TWO, V_S1, 1, (o,))
     path = plan_path(f, 0.0, 0.0, wet)
     limit = P.lateral_accel_share * wet.friction * GRAVITY / V_S1**2
-    assert path.feasible
-    assert np.max(np.abs(np.diff(path.d, 2))) / P.path_spacing**2 <= limit * (1 + 1e-6)
+    assert path.ok
+    peak = np.max(np.abs(np.diff(path.d, 2))) / P.path_spacing**2
+    assert 0.99 * limit <= peak <= limit * (1 + 1e-6)
+    assert_path_ok(path, f, o, V_S1, wet)
 
 
-def test_coupled_field_with_two_obstacles_runs():
-    """The 'standard method' field of scenario 5.1 (aim point past the farther obstacle)."""
+def test_coupled_field_with_two_obstacles():
+    """The 'standard method' field of scenario 5.1: both obstacles repel, the aim point is
+    past the farther one (obstacles[0]): the path clears both and settles past the far one,
+    15 m later than the single-obstacle path does."""
     near, far = obstacle(60.0), obstacle(75.0)
     single = plan_path(HazardField(P, TWO, V_S1, 1, (near,)), 0.0, 0.0, VEH)
-    coupled = plan_path(HazardField(P, TWO, V_S1, 1, (far, near)), 0.0, 0.0, VEH)
-    assert isinstance(coupled, GdmPath)
-    assert np.all(np.diff(coupled.s) > 0) and np.all(np.isfinite(coupled.d))
-    assert coupled.s[-1] != single.s[-1] or not np.allclose(coupled.d, single.d)
+    f = HazardField(P, TWO, V_S1, 1, (far, near))
+    coupled = plan_path(f, 0.0, 0.0, VEH)
+    assert single.ok and coupled.ok
+    for o in (near, far):
+        assert lateral_gap(coupled, o) >= P.lateral_clearance - 1e-6
+    assert_path_ok(coupled, f, far, V_S1)
+    # the raw descent stops at the target centre near the aim point s_far + S_s / 2
+    aim = far.s + 0.5 * P.attraction_offset
+    assert abs(coupled.raw_s[-1] - aim) < 2.0
+    assert coupled.raw_s[-1] - single.raw_s[-1] == pytest.approx(far.s - near.s, abs=1.0)
 
 
 # ------------------------------------------------------------------ curvature
@@ -247,14 +261,18 @@ def test_curvature_with_reference_curvature_matches_cartesian():
     np.testing.assert_allclose(flat.curvature(1.0 / radius), 1.0 / (radius - 3.0), rtol=1e-12)
 
 
-# ------------------------------------------------------------------ performance
-def test_time_per_plan():
+# ------------------------------------------------------------------ work per plan
+def test_work_per_plan():
+    """The cost of a plan counted, not timed: the descent's steps (a TO 80 m ahead at
+    gamma = 0.5 m: ~s_aim / gamma, within max_steps) and one smoothing QP structure
+    reused by every plan of one grid size."""
     f = HazardField(P, TWO, V_S1, 1, (obstacle(80.0),))
-    plan_path(f, 0.0, 0.0, VEH)  # warm the caches
-    n = 20
-    t0 = time.perf_counter()
-    for _ in range(n):
-        path = plan_path(f, 0.0, 0.0, VEH)
-    per_plan = (time.perf_counter() - t0) / n
-    assert path.steps > 150
-    assert per_plan < 0.05  # [s] generous for shared CI machines; ~3-4 ms measured
+    path = plan_path(f, 0.0, 0.0, VEH)
+    aim = 80.0 + 0.5 * P.attraction_offset
+    assert aim / P.step_length <= path.steps < 1.5 * aim / P.step_length
+    assert path.steps < P.max_steps
+    gdm._qp_structure.cache_clear()
+    for _ in range(5):
+        plan_path(f, 0.0, 0.0, VEH)
+    info = gdm._qp_structure.cache_info()
+    assert (info.misses, info.hits) == (1, 4)

@@ -434,24 +434,40 @@ def test_lc_more_vehicles_than_rows_rebuilds_and_agrees():
 @given(
     v0=st.floats(0.0, 33.0),
     a0=st.floats(-4.0, 3.0),
-    rel_s=st.lists(st.floats(-120.0, 150.0), min_size=0, max_size=6),
-    speed_seed=st.integers(0, 2**31 - 1),
-    curve=st.floats(0.0, 0.06),
+    ahead=st.lists(
+        st.tuples(st.floats(0.0, 60.0), st.floats(0.0, 8.0), st.floats(0.0, 2.0)), max_size=3
+    ),  # fmt: skip
+    behind=st.lists(
+        st.tuples(st.floats(0.0, 60.0), st.floats(0.0, 1.0), st.floats(-4.0, 0.0)), max_size=3
+    ),  # fmt: skip
+    length=st.floats(3.0, 12.0),
+    curve=st.floats(0.0, 1.0),
     curve_at=st.floats(0.0, 100.0),
 )
-def test_lc_feasible_plans_meet_every_constraint(lc, v0, a0, rel_s, speed_seed, curve, curve_at):
-    """Whatever the traffic and the path: an ok plan is kinematically exact, within the
-    bounds, keeps S_e from every vehicle at every step and meets eq 16 at its own s."""
-    rng = np.random.default_rng(speed_seed)
-    m = len(rel_s)
-    others = OtherVehicles(
-        np.array(rel_s), rng.uniform(0.0, 35.0, m), rng.uniform(-4.0, 2.0, m), rng.uniform(3, 12, m)
-    )
-    kappa = curve * np.exp(-(((PATH_S - curve_at) / 10.0) ** 2))
+def test_lc_feasible_plans_meet_every_constraint(lc, v0, a0, ahead, behind, length, curve,
+                                                 curve_at):  # fmt: skip
+    """Traffic and paths for which holding v0 meets every constraint (vehicles ahead at
+    least as fast, not braking, beyond S_e; vehicles behind no faster, not speeding up,
+    beyond their S_e; v0^2 kappa <= mu g): the QP must find a plan, kinematically exact,
+    within the bounds, keeping S_e from every vehicle at every step, meeting eq 16."""
+    half = 0.5 * length
+    rel, speed, accel = [], [], []
+    for extra, dv, acc in ahead:  # beyond S_e = t_h v0 + d_0 from the ego's front bumper
+        rel.append(VEH.cg_to_front + half + TH * v0 + D0 + 0.5 + extra)
+        speed.append(v0 + dv)
+        accel.append(acc)
+    for extra, share, acc in behind:
+        v = share * v0
+        rel.append(-(VEH.cg_to_rear + half + TH * v + D0 + 0.5 + extra))
+        speed.append(v)
+        accel.append(acc)
+    m = len(rel)
+    others = OtherVehicles(np.array(rel, float), np.array(speed, float), np.array(accel, float),
+                           np.full(m, length))  # fmt: skip
+    peak = curve * 0.95 * MU_G / max(v0, 1.0) ** 2  # [1/m] below the bound at v0
+    kappa = peak * np.exp(-(((PATH_S - curve_at) / 10.0) ** 2))
     plan = lc.plan(v0, a0, PATH_S, kappa, others)
-    if not plan.ok:
-        assert plan.status in INFEASIBLE | {"SlipBound"}
-        return
+    assert plan.ok, plan.status
     dt = PARAMS.dt
     np.testing.assert_allclose(np.diff(plan.v), plan.a * dt, atol=1e-5)
     np.testing.assert_allclose(np.diff(plan.s), plan.v[:-1] * dt + 0.5 * plan.a * dt**2, atol=1e-5)

@@ -65,12 +65,20 @@ def test_fallback_holds_steering_and_brakes_on_a_bad_reference():
     )
     tracker = Tracker(cfg, line)
     _, ok_step = _drive(tracker, plant, line, good, 1.0, cfg)
-    _, step = _drive(tracker, plant, line, bad, 1.0, cfg)
+    # the arc needs a steady steer of about wheelbase / R (~0.01 rad): a held command is
+    # that, a centred or drifting one is not
+    assert ok_step.command.steer > 0.5 * cfg.vehicle.wheelbase / R
+    n_sub = round(cfg.timing.controller_dt / cfg.timing.plant_dt)
+    held = []
+    for _ in range(round(1.0 / cfg.timing.controller_dt)):
+        st = plant.state
+        step = tracker.step(st, *(float(v) for v in line.to_frenet(st.x, st.y)), bad)
+        held.append(step.command.steer)
+        for _ in range(n_sub):
+            plant.step(step.command, cfg.timing.plant_dt)
     assert not step.ok and tracker.failures == 50
-    assert np.isfinite(step.command.steer) and abs(step.command.steer) <= cfg.vehicle.max_steer
-    assert step.command.steer == pytest.approx(
-        ok_step.command.steer, abs=cfg.vehicle.max_steer_rate * 1.0
-    )
+    # every tick of the 1 s fallback holds the last good command exactly
+    np.testing.assert_array_equal(held, ok_step.command.steer)
     decel = -plant.state.ax
     assert decel == pytest.approx(cfg.fallback.brake_decel, rel=0.15)
 
