@@ -488,9 +488,15 @@ def _validate(cfg: SimConfig) -> None:
         "plant": ("kinematic_blend_low",),
         "ego": ("perception_range", "lane_keep_preview"),
         "emergency": ("trigger_decel", "release_decel", "stop_speed"),
-        "road": ("speed_limit_factor", "max_lateral_accel", "anticipation_decel",
-                 "lane_change_time", "amber_decel", "steer_rate_share",
-                 "steer_curvature_share"),
+        "road": (
+            "speed_limit_factor",
+            "max_lateral_accel",
+            "anticipation_decel",
+            "lane_change_time",
+            "amber_decel",
+            "steer_rate_share",
+            "steer_curvature_share",
+        ),
         "outcome": ("off_road_lane_share", "side_slip_limit", "speed_floor"),
     }
     for section, names in positive.items():
