@@ -29,6 +29,7 @@ from sumo_apf.geometry.footprint import corners, overlaps
 from sumo_apf.outcome import FAILURE_ENDINGS, OutcomeMonitor
 from sumo_apf.planning.baseline import StandardPlanner
 from sumo_apf.planning.lane_keep import LaneKeepPlanner
+from sumo_apf.planning.road_hazards import RED_STATES
 from sumo_apf.planning.road_speed import steerable_curvature
 from sumo_apf.planning.strategy import ApfPlanner
 from sumo_apf.recorder import ColumnLog, write_json, write_parquet
@@ -116,16 +117,15 @@ class _SignalPasses:
         self.last: dict[str, tuple[float, str]] = {}  # id -> (distance ahead, state)
         self.events: list[dict] = []
 
-    def update(self, t: float, front_s: float, signals: tuple) -> tuple:
+    def update(self, t: float, front_s: float, signals: tuple) -> None:
         now = {sid: (s - front_s, state) for sid, s, state in signals}
         for sid, (ahead, state) in self.last.items():
             if sid not in now and ahead < self._NEAR:
                 self.events.append({"t": t, "signal": sid, "state": state})
         self.last = now
-        return signals
 
     def summary(self) -> dict:
-        red = [e for e in self.events if e["state"] in "rRu"]
+        red = [e for e in self.events if e["state"] in RED_STATES]
         return {"signals_passed": len(self.events), "red_lights_passed": len(red),
                 "red_light_events": red}  # fmt: skip
 
@@ -253,9 +253,8 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
                 perceived = traffic.ids
                 s_now, d_now = frenet(pose.x, pose.y)
                 traffic = bridge.neighbours(line, layout, corridor, s_now)
-                signals = passed.update(
-                    t, s_now + front, bridge.next_signals(s_now + front, cfg.ego.perception_range)
-                )
+                signals = bridge.next_signals(s_now + front, cfg.ego.perception_range)
+                passed.update(t, s_now + front, signals)
                 c5 = clock()
                 _log_traffic(traffic_log, t, traffic)
                 c6 = clock()

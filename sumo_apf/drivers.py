@@ -133,8 +133,7 @@ class PlannedEgo:
             # The two periods need not divide each other (50 and 20 ms): each runs on its
             # own ticks; the controller uses the newest plan.
             if self.tick % p["planner"] == 0:
-                self._traffic = traffic.extrapolated(k * dt)
-                self._plan(self._traffic)
+                self._plan(traffic.extrapolated(k * dt))
             if self.tick % p["controller"] == 0:
                 self._control()
             t0 = clock()

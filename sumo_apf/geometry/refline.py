@@ -170,7 +170,6 @@ class ReferenceLine:
         self._last_row = len(self._s_table) - 1
         self._tree = cKDTree(self._table_xy)
         self._s_table_list = self._s_table.tolist()
-        self._last_point: tuple[float, float, float, float] | None = None  # x, y, s, d
 
     # ---- scalar fast paths (one point, plain floats; same arithmetic as the arrays')
 
@@ -183,21 +182,6 @@ class ReferenceLine:
         """[1/m] curvature(s) of one s, as a float."""
         _, _, dx, dy, ddx, ddy = self._curve.all_scalar(min(max(s, 0.0), self.length))
         return (dx * ddy - dy * ddx) / math.hypot(dx, dy) ** 3
-
-    def frenet_point(self, x: float, y: float) -> tuple[float, float]:
-        """[m] Frenet (s, d) of one world point: ``to_frenet`` in plain floats.
-
-        The same seed (lookup table) and Newton iteration; the last point is memoised
-        (the ego's pose is projected by the tick loop and by the controller).
-        """
-        x, y = float(x), float(y)
-        last = self._last_point
-        if last is not None and last[0] == x and last[1] == y:
-            return last[2], last[3]
-        _, idx = self._tree.query((x, y))
-        s, d = self._newton_point(x, y, self._s_table_list[int(idx)], 0.0, self.length)
-        self._last_point = (x, y, s, d)
-        return s, d
 
     def frenet_near(self, x: float, y: float, s_lo: float, s_hi: float) -> tuple[float, float]:
         """[m] Frenet (s, d) of one world point, s searched only within [s_lo, s_hi].

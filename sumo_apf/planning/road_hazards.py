@@ -27,7 +27,7 @@ from sumo_apf.perception import Neighbours
 
 WALL_PREFIX = "lane-end:"
 SIGNAL_PREFIX = "signal:"
-_RED = frozenset("rRu")  # SUMO link states that mean stop (u: red-amber)
+RED_STATES = frozenset("rRu")  # SUMO link states that mean stop (u: red-amber)
 _AMBER = frozenset("yY")
 _WALL_LENGTH = 0.1  # [m] along s: a line across the lane
 
@@ -115,7 +115,7 @@ class SignalPolicy:
                 if room <= 0.0 or speed**2 / (2.0 * room) > self.params.amber_decel:
                     self._going.add(sid)  # cannot stop comfortably: drive on
                     continue
-            elif state not in _RED:
+            elif state not in RED_STATES:
                 continue
             wall = s_stop - self.params.stop_line_margin
             lanes = range(int(layout.lowest_lane(wall)), int(layout.highest_lane(wall)) + 1)

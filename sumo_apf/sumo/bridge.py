@@ -207,8 +207,8 @@ class SumoBridge:
         self,
         line: ReferenceLine,
         layout: LaneLayout,
-        corridor: Corridor | None = None,
-        s_ego: float = 0.0,
+        corridor: Corridor,
+        s_ego: float,
     ) -> Neighbours:
         """Vehicles within the perception range, with Frenet coordinates on ``line``.
 
@@ -233,11 +233,7 @@ class SumoBridge:
         yaw = nav_angle_to_yaw(table[:, 2])
         length = table[:, 5].copy()
         x, y = front_to_point(table[:, 0], table[:, 1], yaw, 0.5 * length)
-        if corridor is None:
-            s, d = line.to_frenet(x, y)
-            lane = layout.nearest_lane(s, d)
-        else:
-            s, d, lane = self._on_corridor(line, layout, corridor, s_ego, rows, table, x, y)
+        s, d, lane = self._on_corridor(line, layout, corridor, s_ego, rows, table, x, y)
         return Neighbours(
             ids, x, y, yaw, table[:, 3].copy(), table[:, 4].copy(), length,
             table[:, 6].copy(), s, d, lane,

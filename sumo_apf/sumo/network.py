@@ -49,7 +49,7 @@ class RouteGeometry:
     layout: LaneLayout
     edge_ids: tuple[str, ...]
     speed_limit: float  # [m/s] the fastest lane limit along the route
-    corridor: Corridor | None = None
+    corridor: Corridor
 
 
 def speed_limit(net, edge_ids: list[str], vclass: str = "passenger") -> float:
