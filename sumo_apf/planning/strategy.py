@@ -299,11 +299,14 @@ class ApfPlanner:
                 return speed, let_pass
         return speed, ()
 
+    def _touches(self, s: np.ndarray, d: np.ndarray, lane: int) -> np.ndarray:
+        """Whether the ego's footprint at (s, d) reaches into ``lane``."""
+        reach = 0.5 * (self.layout.width(s, lane) + self.cfg.vehicle.width)
+        return np.abs(d - self.lane_centre(s, lane)) < reach
+
     def _entry(self, s: float, path: GdmPath, lane: int) -> float:
         """[m] from s to where the path's footprint enters ``lane`` (0 if it never does)."""
-        c = self.lane_centre(path.s, lane)
-        reach = 0.5 * (self.layout.width(path.s, lane) + self.cfg.vehicle.width)
-        inside = (np.abs(path.d - c) < reach) & (path.s >= s)
+        inside = self._touches(path.s, path.d, lane) & (path.s >= s)
         return float(path.s[int(np.argmax(inside))] - s) if inside.any() else 0.0
 
     def _change_speed(
@@ -356,9 +359,7 @@ class ApfPlanner:
             # The old lane's leader only while the ego's footprint is still in that lane
             # (a lane-end wall beside an ego that has crossed would hold it stopped).
             lanes = [change.target_lane]
-            c_from = float(self.lane_centre(np.array([ego.s]), change.from_lane)[0])
-            w_from = float(self.layout.width(ego.s, change.from_lane))
-            if abs(ego.d - c_from) < 0.5 * (w_from + self.cfg.vehicle.width):
+            if self._touches(np.array([ego.s]), np.array([ego.d]), change.from_lane)[0]:
                 lanes.append(change.from_lane)
             leaders = [self.leader(ego, traffic, lane) for lane in lanes]
             leaders = [ld for ld in leaders if ld is not None]
