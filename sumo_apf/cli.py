@@ -45,9 +45,29 @@ def _print_summary(summary: dict, out_dir: Path) -> None:
         ("real-time factor", f"{summary['real_time_factor']:.1f} x"),
         ("output", str(out_dir)),
     ]  # fmt: skip
+    if "controlled_vehicles" in summary:  # several vehicles: who, and what the network did
+        rows.insert(1, ("controlled vehicles", f"{summary['controlled_vehicles']} "
+                        f"({summary['vehicles_failed']} failed, "
+                        f"{summary['declined_vehicles']} declined)"))  # fmt: skip
+        rows[5] = ("collisions (ours / SUMO's)",
+                   f"{summary['collisions']} / {summary['sumo_collisions']}")  # fmt: skip
+    network = summary.get("network", {}).get("all")
+    if network and network["vehicles"]:
+        rows.insert(-1, ("network mean speed", f"{3.6 * network['mean_speed_mps']:.1f} km/h "
+                         f"({network['vehicles']} vehicles, {network['arrived']} arrived)"))
     width = max(len(k) for k, _ in rows)
     for key, value in rows:
         print(f"{key:<{width}}  {value}")
+
+
+def _share(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not 0.0 <= value <= 1.0:
+        raise argparse.ArgumentTypeError(f"{text}: expected a share in [0, 1]")
+    return value
 
 
 def _positive_time(value: float | None, flag: str) -> None:
@@ -140,11 +160,17 @@ def build_request(args: argparse.Namespace, end: float | None = None, loaded=Non
             config=_configured(scenario.config, sets, "--set"),
             scripted=scenario.obstacles,
             ssm=getattr(args, "ssm", False),
+            ego_type=getattr(args, "ego_type", None) or "",
+            penetration=getattr(args, "penetration", None),
         )
+    ids = tuple(v for v in (args.ego or "ego").split(",") if v)
     return RunRequest(
         sumocfg=config,
         out_dir=out,
-        ego_id=args.ego,
+        ego_id=ids[0] if len(ids) == 1 else "ego",
+        ego_ids=ids if len(ids) > 1 else (),
+        ego_type=getattr(args, "ego_type", None) or "",
+        penetration=getattr(args, "penetration", None),
         end=end,
         seed=args.seed if args.seed is not None else 42,
         gui=args.gui,
@@ -352,7 +378,14 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("run", help="run one co-simulation")
     p.add_argument("config", help="a SUMO .sumocfg or a scenario .toml")
     p.add_argument("--out", help="output folder (default: runs/<name>-seed<N>-<time>)")
-    p.add_argument("--ego", default="ego", help="id of the ego vehicle (default: ego)")
+    who = p.add_mutually_exclusive_group()
+    who.add_argument("--ego", help="id of the vehicle the stack drives, or several: ID,ID,... "
+                     "(default: ego)")
+    who.add_argument("--ego-type", metavar="VTYPE",
+                     help="drive every vehicle of this SUMO vType")
+    who.add_argument("--penetration", type=_share, metavar="SHARE",
+                     help="drive this share (0..1) of the road vehicles SUMO inserts, "
+                     "each drawn at its departure from the seed")
     p.add_argument("--end", type=float, help="simulation time to stop at [s]")
     p.add_argument("--seed", type=int, help="SUMO random seed (default: the scenario's, or 42)")
     p.add_argument("--gui", action="store_true", help="use sumo-gui through traci")

@@ -1,15 +1,17 @@
-"""The co-simulation tick: SUMO's traffic and the ego's planner, tracker and plant in step.
+"""A co-simulation run: SUMO's traffic with some of its vehicles driven by the paper's stack.
 
-Per SUMO step of length T the ego advances T / plant_dt plant steps on its own clock;
-the planner runs every planner_dt and the tracker every controller_dt of that clock
-(``drivers.PlannedEgo``). Then the ego is written back to SUMO (moveToXY), scripted
-obstacles get their speeds, SUMO steps, the neighbours are read and converted to
-Frenet, collisions are checked, and the recorder appends the tick.
+``run`` starts SUMO from a .sumocfg and drives it through a ``Fleet`` (``fleet.py``): per
+SUMO step every controlled vehicle advances T / plant_dt plant steps on its own clock,
+planning every planner_dt and tracking every controller_dt (``drivers.PlannedEgo``); it
+is written back to SUMO (moveToXY), scripted obstacles get their speeds, SUMO steps, and
+each controlled vehicle reads its neighbours in its own Frenet frame, checks contacts
+and logs the tick. One named vehicle (``--ego``): the run ends with it and its figures
+are the summary. Several (named, a vType, a penetration share): the run ends with the
+simulation or at its end time, with per-vehicle figures, totals and SUMO's trip figures.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import importlib.metadata
 import math
 import time
@@ -22,57 +24,27 @@ import pandas as pd
 
 from sumo_apf import __version__, metrics
 from sumo_apf.config import SimConfig, default_config, periods_in_plant_steps
-from sumo_apf.control.longitudinal import PreviewPi
-from sumo_apf.drivers import FrenetTrack, PlannedEgo, SumoEgo
+from sumo_apf.controlled import PLANNERS, TRAFFIC_COLUMNS, TRAJECTORY_COLUMNS
 from sumo_apf.errors import InputError, SimulationError
-from sumo_apf.geometry.footprint import corners, overlaps
-from sumo_apf.outcome import FAILURE_ENDINGS, OutcomeMonitor
-from sumo_apf.planning.baseline import StandardPlanner
-from sumo_apf.planning.lane_keep import LaneKeepPlanner
-from sumo_apf.planning.road_hazards import RED_STATES
-from sumo_apf.planning.road_speed import steerable_curvature
-from sumo_apf.planning.strategy import ApfPlanner
-from sumo_apf.recorder import ColumnLog, write_json, write_parquet
+from sumo_apf.fleet import Controlled, Fleet, Selection, vehicle_frames
+from sumo_apf.outcome import FAILURE_ENDINGS
+from sumo_apf.recorder import write_json, write_parquet
 from sumo_apf.scenario import ObstacleSpec, SpeedScripts
-from sumo_apf.sensing import make_perception, perception_summary, planner_view
-from sumo_apf.sumo.bridge import SumoBridge, sized_like
-from sumo_apf.sumo.network import check_speed, read_net, route_geometry
+from sumo_apf.sumo.network import read_net
 from sumo_apf.sumo.session import SumoSession, read_sumocfg, sumo_version
 from sumo_apf.sumo.ssm import SSM_FILE, read_ssm, ssm_options
+from sumo_apf.sumo.tripinfo import TRIPINFO_FILE, read_tripinfo, tripinfo_options
 
-TRAJECTORY_COLUMNS = {
-    "t": float, "x": float, "y": float, "yaw": float, "speed": float, "vx": float,
-    "vy": float, "accel": float, "lat_accel": float, "yaw_rate": float, "s": float,
-    "d": float, "lane": np.int64, "lane_offset": float, "steer": float,
-    "steer_cmd": float, "force": float, "force_cmd": float, "ref_x": float,
-    "ref_y": float, "ref_yaw": float, "ref_d": float, "ref_speed": float,
-    "lateral_error": float, "heading_error": float, "speed_error": float,
-    "mode": object, "target_id": object, "plan_target_lane": np.int64,
-    "mpc_status": object, "mpc_ok": bool,
-    "mpc_iterations": np.int64, "mpc_solve_time": float, "controller_time": float,
-    "planner_time": float, "path_time": float, "speed_time": float, "speed_status": object,
-    "plan_fallback": bool, "emergency": bool,
-}  # fmt: skip
-TRAFFIC_COLUMNS = {
-    "t": float, "id": object, "x": float, "y": float, "yaw": float, "speed": float,
-    "accel": float, "s": float, "d": float, "lane": np.int64, "length": float,
-    "width": float,
-}  # fmt: skip
+__all__ = ["PLANNERS", "TRAFFIC_COLUMNS", "TRAJECTORY_COLUMNS", "RunRequest", "run"]
+
 # Columns that hold measured wall-clock times (excluded from reproducibility checks).
 TIMING_COLUMNS = (
     "mpc_solve_time", "controller_time", "planner_time", "path_time", "speed_time",
 )  # fmt: skip
-PLANNERS = {"apf": ApfPlanner, "standard": StandardPlanner, "lane-keep": LaneKeepPlanner}
-
-_ROUTE_END_MARGIN = 1.0  # [m] the route counts as completed this close to its end
-_REAR_END_OFFSET = 1.5  # [m] a contact from behind within this lateral offset is a rear-end
-_LOOP_STAGES = ("ego", "sumo_io", "sumo_step", "perception", "logging", "contacts", "perceived")
 _DEPART_TIMEOUT = 3600.0  # [s] simulated time to wait for the ego when no end is given
-# [m] shortest route ahead of the ego at departure that is driven: below it a run has
-# a handful of ticks (and a route under ~11 m cannot even be fitted with a spline).
-_MIN_ROUTE_AHEAD = 20.0
 _COMPLETE_ENDINGS = ("route completed", "end time reached")
-_FIRST_EDGE_MARGIN = 30.0  # [m] the ego's first projection searches its first edge and this
+# how a run of several controlled vehicles ends normally
+_RUN_ENDINGS = ("end time reached", "simulation ended", "all named vehicles finished")
 
 
 @dataclass(frozen=True)
@@ -91,6 +63,11 @@ class RunRequest:
     # x its speedFactor, within its vType's maxSpeed) and takes its speedFactor on every
     # lane's limit; False: ego.desired_speed and road.speed_limit_factor as configured.
     desired_speed_from_sumo: bool = False
+    # Several controlled vehicles (mixed traffic): named ids (ego_id is then unused),
+    # every vehicle of a vType, or a share of the road vehicles drawn from the seed.
+    ego_ids: tuple[str, ...] = ()
+    ego_type: str = ""
+    penetration: float | None = None
 
 
 ProgressFn = Callable[[float, float, float], None]  # (t [s], s [m], route length [m])
@@ -108,384 +85,376 @@ def prepare_out_dir(out_dir: Path) -> None:
         raise InputError(f"{out_dir}: output folder cannot be written ({exc.strerror})") from exc
 
 
-class _SignalPasses:
-    """Traffic lights the ego's front bumper passed, with the state it passed them at."""
-
-    _NEAR = 15.0  # [m] a signal gone from the list within this of the front was passed
-
-    def __init__(self) -> None:
-        self.last: dict[str, tuple[float, str]] = {}  # id -> (distance ahead, state)
-        self.events: list[dict] = []
-
-    def update(self, t: float, front_s: float, signals: tuple) -> None:
-        now = {sid: (s - front_s, state) for sid, s, state in signals}
-        for sid, (ahead, state) in self.last.items():
-            if sid not in now and ahead < self._NEAR:
-                self.events.append({"t": t, "signal": sid, "state": state})
-        self.last = now
-
-    def summary(self) -> dict:
-        red = [e for e in self.events if e["state"] in RED_STATES]
-        return {"signals_passed": len(self.events), "red_lights_passed": len(red),
-                "red_light_events": red}  # fmt: skip
-
-
-class _CollisionTracker:
-    """Onsets of overlap per other vehicle: one event per contact, not per step."""
-
-    def __init__(self) -> None:
-        self.active: set[str] = set()
-        self.events: list[dict] = []
-
-    def update(self, t: float, touching: dict[str, dict]) -> None:
-        for vid, info in touching.items():
-            if vid not in self.active:
-                self.events.append({"t": t, "other": vid, **info})
-        self.active = set(touching)
-
 
 def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
     """Run one co-simulation and write its folder; returns the summary."""
     cfg = request.config
-    if request.planner not in (*PLANNERS, "sumo"):
-        known = ", ".join((*PLANNERS, "sumo"))
-        raise InputError(f"unknown planner '{request.planner}' (known: {known})")
+    select = _selection(request)
     sumo_cfg = read_sumocfg(request.sumocfg)
-    periods = periods_in_plant_steps(cfg.timing, sumo_cfg.step_length)
+    periods_in_plant_steps(cfg.timing, sumo_cfg.step_length)  # refused before SUMO starts
     net = read_net(sumo_cfg.net_file)
     end = request.end if request.end is not None else sumo_cfg.end
     prepare_out_dir(request.out_dir)
-    wall_start = time.perf_counter()
-
-    trajectory = ColumnLog(TRAJECTORY_COLUMNS)
-    traffic_log = ColumnLog(TRAFFIC_COLUMNS)
-    ego_collisions = _CollisionTracker()
-    sumo_collisions = _CollisionTracker()
-    teleports: list[dict] = []
-    removed: list[dict] = []  # perceived vehicles that left without arriving or teleporting
-    status = "incomplete"
-    ended_by = ""
-    info: dict = {}
-
     scripts = SpeedScripts(request.scripted)
-    ssm = ssm_options(request.ego_id, request.out_dir, cfg)
-    with SumoSession(sumo_cfg, request.seed, request.gui, ssm if request.ssm else ()) as session:
+    options = tripinfo_options(request.out_dir)
+    if request.ssm:
+        options += ssm_options(select.ids, request.out_dir, cfg)
+    with SumoSession(sumo_cfg, request.seed, request.gui, options) as session:
         api = session.api
-        bridge = SumoBridge(api, request.ego_id, cfg.vehicle, cfg.ego.perception_range)
-        limit = end if end is not None else sumo_cfg.begin + _DEPART_TIMEOUT
-        while not bridge.ego_present():
-            if api.simulation.getTime() >= limit or api.simulation.getMinExpectedNumber() == 0:
-                raise SimulationError(
-                    f"{request.sumocfg}: ego '{request.ego_id}' never departed "
-                    f"(simulation ended at t = {api.simulation.getTime():.2f} s)"
-                )
-            scripts.apply(api, api.simulation.getTime() + sumo_cfg.step_length)
-            api.simulationStep()
-        vtype = bridge.ego_vtype()
-        cfg = dataclasses.replace(cfg, vehicle=sized_like(cfg.vehicle, vtype, request.ego_id))
-        bridge.vehicle = cfg.vehicle
-        _check_route_ahead(request, cfg, bridge)
-        route = route_geometry(
-            net, list(api.vehicle.getRoute(request.ego_id)), vtype.vclass,
-            steerable_curvature(cfg.vehicle, cfg.road),
-        )  # fmt: skip
-        if request.desired_speed_from_sumo:
-            cfg = _own_speed(cfg, bridge.own_speed(route.speed_limit))
-        if request.planner != "sumo":  # SUMO's own ego keeps its own speed limits
-            check_speed(f"{request.sumocfg}: ego.desired_speed", cfg.ego.desired_speed,
-                        route.speed_limit, cfg.ego.speed_limit_margin)  # fmt: skip
-        line, layout, corridor = route.line, route.layout, route.corridor
-        bridge.subscribe()
-        pose = bridge.ego_pose()
-        t0 = api.simulation.getTime()
-        frenet = FrenetTrack(line, net.getEdge(route.edge_ids[0]).getLength() + _FIRST_EDGE_MARGIN)
-        if request.planner == "sumo":
-            ego = SumoEgo(cfg, line, layout, pose, t0, trajectory, bridge, frenet)
-        else:
-            bridge.take_control()
-            planner = PLANNERS[request.planner](cfg, line, layout)
-            ego = PlannedEgo(cfg, planner, line, layout, pose, periods, t0, trajectory, frenet)
-        info = {
-            "depart_time_s": t0,
-            "route_edges": list(route.edge_ids),
-            "route_length_m": line.length,
-            "ego_vehicle": vtype.summary(cfg.vehicle),
-            "reference_max_curvature_1pm": steerable_curvature(cfg.vehicle, cfg.road),
-            "desired_speed_mps": cfg.ego.desired_speed,
-            "desired_speed_from": "SUMO vehicle" if request.desired_speed_from_sumo else "config",
-        }
-        outcome = OutcomeMonitor(cfg.outcome, cfg.vehicle, check_control=request.planner != "sumo")
-        clock = time.perf_counter
-        stage = dict.fromkeys(_LOOP_STAGES, 0.0)  # [s] wall-clock sums of the loop's stages
-        ticks = 0
-        s_now = frenet(pose.x, pose.y)[0]
-        traffic = bridge.neighbours(line, layout, corridor, s_now)
-        _log_traffic(traffic_log, t0, traffic)  # what the first ticks see, for the metrics
-        front = cfg.vehicle.cg_to_front
-        signals = bridge.next_signals(s_now + front, cfg.ego.perception_range)
-        passed = _SignalPasses()
-        sensing = make_perception(cfg, request.seed, line, layout)  # None: SUMO's truth
+        fleet = Fleet(api, net, select, cfg, request.planner, request.seed,
+                      str(request.sumocfg), request.desired_speed_from_sumo)  # fmt: skip
+        if select.named:
+            _await_first(api, fleet, request, sumo_cfg, end, scripts)
+        fleet.observe()  # the take-over of a named vehicle is refused here, nothing written
+        status, ended_by = "incomplete", ""
         try:
-            while True:
-                c0 = clock()
-                seen = planner_view(sensing, api.simulation.getTime(), pose, traffic)
-                ego.advance(seen.on_corridor(), signals)
-                c1 = clock()
-                ego.write_back(bridge)
-                scripts.apply(api, api.simulation.getTime() + sumo_cfg.step_length)
-                c2 = clock()
-                bridge.step()
-                c3 = clock()
-                t = api.simulation.getTime()
-                ticks += 1
-                stage["ego"] += c1 - c0
-                stage["sumo_io"] += c2 - c1
-                stage["sumo_step"] += c3 - c2
-                # before the ego check: a teleport may be what took the ego out
-                for vid in api.simulation.getStartingTeleportIDList():
-                    teleports.append({"t": t, "id": vid})
-                if not bridge.ego_present():
-                    ended_by = bridge.why_ego_left()
-                    break
-                ego.observe(bridge, t)
-                pose = ego.pose
-                c4 = clock()
-                perceived = traffic.ids
-                s_now, d_now = frenet(pose.x, pose.y)
-                traffic = bridge.neighbours(line, layout, corridor, s_now)
-                signals = bridge.next_signals(s_now + front, cfg.ego.perception_range)
-                passed.update(t, s_now + front, signals)
-                c5 = clock()
-                _log_traffic(traffic_log, t, traffic)
-                c6 = clock()
-                _check_contacts(t, pose, s_now, d_now, ego.mode, traffic, cfg, ego_collisions)
-                sumo_collisions.update(
-                    t, {_other(c, request.ego_id): {"type": c["type"]} for c in bridge.collisions()}
-                )
-                for vid in bridge.vanished(perceived, traffic.ids):
-                    removed.append({"t": t, "id": vid})
-                c7 = clock()
-                stage["sumo_io"] += c4 - c3
-                stage["perception"] += c5 - c4
-                stage["logging"] += c6 - c5
-                stage["contacts"] += c7 - c6
-                stage["perceived"] += len(traffic)
-                if progress is not None:
-                    progress(t, s_now, line.length)
-                failed = outcome.update(
-                    t, pose.x, pose.y, s_now, *_road_state(ego, layout, s_now, d_now)
-                )
-                if failed is not None:
-                    ended_by = failed
-                    break
-                if s_now + cfg.vehicle.cg_to_front >= line.length - _ROUTE_END_MARGIN:
-                    ended_by = "route completed"
-                    break
-                if end is not None and t >= end - 1e-9:
-                    ended_by = "end time reached"
-                    break
-            # The ego taken out of the simulation mid-route: outputs complete, run not.
-            status = (
-                "complete" if ended_by in _COMPLETE_ENDINGS
-                else "failed" if ended_by in FAILURE_ENDINGS else "aborted"
-            )  # fmt: skip
+            ended_by = _drive(api, fleet, sumo_cfg, end, scripts, progress)
+            status = _status(fleet, ended_by)
         except KeyboardInterrupt:
             ended_by = "interrupted"
             raise
         finally:
-            summary = _summary(
-                request, cfg, trajectory, status, ended_by, info, ego_collisions,
-                sumo_collisions, teleports, removed, ego.failures,
-                time.perf_counter() - wall_start, ego.lane_changes,
-            )  # fmt: skip
-            summary["timing"] = _timing(stage, ego.timing, ticks, trajectory)
-            summary.update(passed.summary())
-            summary.update(perception_summary(sensing))
-            brake = getattr(ego, "emergency", None)
-            summary["emergency_brakings"] = brake.activations if brake is not None else 0
-            summary["emergency_events"] = brake.events if brake is not None else []
-            if outcome.event is not None:
-                summary["failure"] = outcome.figures()
-            _write_outputs(request.out_dir, trajectory, traffic_log, summary, cfg)
-    if request.ssm:  # SUMO writes its SSM file when the simulation closes
+            fleet.release_all(ended_by)
+            summary = fleet_summary(fleet, status, ended_by, request)
+            write_run(request.out_dir, fleet, summary)
+    # SUMO writes its trip and SSM files when the simulation closes
+    hours = summary["simulated_duration_s"] / 3600.0
+    controlled = {c.vid for c in fleet.vehicles}
+    summary["network"] = read_tripinfo(request.out_dir / TRIPINFO_FILE, controlled, hours)
+    if request.ssm:
         summary.update(read_ssm(request.out_dir / SSM_FILE, cfg.metrics.ssm_ttc))
-        write_json(request.out_dir / "summary.json", metrics.json_safe(summary))
+    write_json(request.out_dir / "summary.json", metrics.json_safe(summary))
     return summary
 
 
-def _own_speed(cfg: SimConfig, own: tuple[float, float]) -> SimConfig:
-    desired, factor = own
-    return dataclasses.replace(
-        cfg,
-        ego=dataclasses.replace(cfg.ego, desired_speed=desired),
-        road=dataclasses.replace(cfg.road, speed_limit_factor=factor),
-    )
+def _selection(request: RunRequest) -> Selection:
+    if request.penetration is not None:
+        return Selection(penetration=request.penetration, seed=request.seed)
+    if request.ego_type:
+        return Selection(vtype=request.ego_type)
+    return Selection(ids=request.ego_ids or (request.ego_id,))
 
 
-def _road_state(ego, layout, s: float, d: float) -> tuple[float, ...]:
-    """(off-road distance [m], half lane width [m], yaw rate, side slip, speed) of the ego
-    for the outcome monitor; SUMO's own ego has no plant, so no control figures."""
-    lane = layout.nearest_lane_at(s, d)
-    half_lane = 0.5 * float(layout.width(s, lane))
-    off_road = float(layout.off_road(s, d))
-    plant = getattr(ego, "plant", None)
-    if plant is None:
-        return off_road, half_lane, 0.0, 0.0, ego.pose.speed
-    st = plant.state
-    return off_road, half_lane, st.yaw_rate, st.slip_angle, st.speed
+def _await_first(api, fleet: Fleet, request: RunRequest, sumo_cfg, end, scripts) -> None:
+    """Step SUMO until the first named vehicle is in the simulation; one that never
+    departs is refused (nothing to drive, nothing written)."""
+    limit = end if end is not None else sumo_cfg.begin + _DEPART_TIMEOUT
+    wanted = set(fleet.select.ids)
+    while not wanted.intersection(api.vehicle.getIDList()):
+        if api.simulation.getTime() >= limit or api.simulation.getMinExpectedNumber() == 0:
+            names = ", ".join(f"'{v}'" for v in fleet.select.ids)
+            raise SimulationError(
+                f"{request.sumocfg}: ego {names} never departed "
+                f"(simulation ended at t = {api.simulation.getTime():.2f} s)"
+            )
+        scripts.apply(api, api.simulation.getTime() + sumo_cfg.step_length)
+        api.simulationStep()
 
 
-def _check_route_ahead(request: RunRequest, cfg: SimConfig, bridge: SumoBridge) -> None:
-    """Refuse a route too short to drive on: at least _MIN_ROUTE_AHEAD and the tracker's
-    speed preview (eq 31) at the departure speed must lie ahead of the ego."""
-    ahead = bridge.route_ahead()
-    speed = bridge.ego_pose().speed
-    preview = PreviewPi(cfg.vehicle, cfg.longitudinal, cfg.timing.controller_dt)
-    need = max(_MIN_ROUTE_AHEAD, preview.preview_distance(speed))
-    if ahead < need:
-        raise SimulationError(
-            f"{request.sumocfg}: ego '{request.ego_id}' departs {ahead:.1f} m before the end "
-            f"of its route; at least {need:.1f} m of route ahead are needed"
-        )
+def _drive(api, fleet: Fleet, sumo_cfg, end, scripts, progress) -> str:
+    """The tick loop: drive, step SUMO, observe; returns why the run ended."""
+    single = _one_named(fleet)
+    while True:
+        t = float(api.simulation.getTime())
+        why = _run_over(api, fleet, t, end)
+        if why:
+            return why
+        fleet.drive()
+        scripts.apply(api, t + sumo_cfg.step_length)
+        c0 = time.perf_counter()
+        _sumo_step(api, fleet)
+        fleet.sumo_step_time += time.perf_counter() - c0
+        fleet.observe()
+        if progress is None:
+            continue
+        if single and fleet.active:
+            v = next(iter(fleet.active.values())).vehicle
+            progress(api.simulation.getTime(), v.s, v.line.length)
+        elif end is not None:
+            progress(api.simulation.getTime(), t - sumo_cfg.begin, end - sumo_cfg.begin)
 
 
-def _timing(stage: dict, ego_stage: dict, ticks: int, trajectory: ColumnLog) -> dict:
+def _one_named(fleet: Fleet) -> bool:
+    return fleet.select.named and len(fleet.select.ids) == 1
+
+
+def _run_over(api, fleet: Fleet, t: float, end: float | None) -> str:
+    """Why the run is over at ``t`` [s], or "": the named vehicles all finished (a single
+    ego's own ending), the end time, or a simulation with no vehicles left to come."""
+    select = fleet.select
+    if select.named and not fleet.active:
+        if _one_named(fleet):
+            return fleet.finished[-1].released_why
+        if set(select.ids) <= {c.vid for c in fleet.finished} or not _more_to_come(api):
+            return "all named vehicles finished"
+    if end is not None and t >= end - 1e-9:
+        return "end time reached"
+    if not select.named and not _more_to_come(api):
+        return "simulation ended"
+    return ""
+
+
+def _more_to_come(api) -> bool:
+    return api.simulation.getMinExpectedNumber() > 0
+
+
+def _sumo_step(api, fleet: Fleet) -> None:
+    """One SUMO step. A TraCI ``remove`` of a controlled vehicle makes the step's update
+    of its context subscription fail on the unknown vehicle (the step itself is done):
+    that is the vehicle gone (the next observe tells), not an error of the run."""
+    try:
+        api.simulationStep()
+    except api.TraCIException:
+        if set(fleet.active) <= set(api.vehicle.getIDList()):
+            raise
+
+
+def _status(fleet: Fleet, ended_by: str) -> str:
+    """A single ego: its own ending decides. Several vehicles: the run is complete when
+    the simulation ran to its end; a vehicle that failed is a result of the run (counted
+    in ``vehicles_failed``), not a failure of it."""
+    if _one_named(fleet):
+        return (
+            "complete" if ended_by in _COMPLETE_ENDINGS
+            else "failed" if ended_by in FAILURE_ENDINGS else "aborted"
+        )  # fmt: skip
+    return "complete" if ended_by in _RUN_ENDINGS else "aborted"
+
+
+def _vehicle_status(c: Controlled) -> str:
+    why = c.released_why
+    if why in FAILURE_ENDINGS:
+        return "failed"
+    return "complete" if why in (*_COMPLETE_ENDINGS, *_RUN_ENDINGS) else "aborted"
+
+
+def _timing(stages: dict, ego_stage: dict, ticks: int, rows: int, solve: float) -> dict:
     """[s] wall-clock totals per stage of the tick loop (measurements, not results).
 
-    ``ego`` is the ego's whole advance (planner + controller + plant + its logging and
-    Frenet projection); ``sumo_io`` the TraCI calls around the step (moveToXY, speeds,
-    presence, collisions, teleports); ``perception`` the neighbour read + Frenet;
-    ``mpc_solve`` the MPC's update + solve, within ``controller``.
+    ``ego`` is the vehicles' whole advance (planner + controller + plant + their logging
+    and Frenet projection); ``sumo_io`` the TraCI calls around the step (moveToXY,
+    speeds); ``perception`` the neighbour read + Frenet; ``mpc_solve`` the MPC's update +
+    solve, within ``controller``.
     """
-    out = {k: v for k, v in stage.items() if k != "perceived"}
-    for k, v in ego_stage.items():
-        out[k] = v
+    out = {k: v for k, v in stages.items() if k != "perceived"}
+    out.update(ego_stage)
     if "logging" in ego_stage:
-        out["logging"] = stage["logging"] + ego_stage["logging"]
-    solve = trajectory.column("mpc_solve_time")
-    out["mpc_solve"] = float(np.nansum(solve)) if len(solve) else 0.0
+        out["logging"] = stages["logging"] + ego_stage["logging"]
+    out["mpc_solve"] = solve
     out["sumo_ticks"] = ticks
-    out["controller_ticks"] = len(trajectory)
-    out["mean_perceived"] = stage["perceived"] / ticks if ticks else 0.0
+    out["controller_ticks"] = rows
+    out["mean_perceived"] = stages["perceived"] / ticks if ticks else 0.0
     return out
 
 
-def _write_outputs(out_dir: Path, trajectory: ColumnLog, traffic_log: ColumnLog,
-                   summary: dict, cfg: SimConfig) -> None:  # fmt: skip
+def _fleet_timing(fleet: Fleet) -> dict:
+    """The stage sums over every controlled vehicle (``sumo_ticks``: the SUMO steps the
+    vehicles were driven, summed over vehicles)."""
+    stages: dict[str, float] = {"sumo_step": fleet.sumo_step_time, "perceived": 0.0}
+    ego_stage: dict[str, float] = {}
+    ticks = rows = 0
+    solve = 0.0
+    for c in fleet.vehicles:
+        v = c.vehicle
+        for k, x in v.stage.items():
+            stages[k] = stages.get(k, 0.0) + x
+        for k, x in v.ego.timing.items():
+            ego_stage[k] = ego_stage.get(k, 0.0) + x
+        ticks += v.ticks
+        rows += len(v.trajectory)
+        col = v.trajectory.column("mpc_solve_time")
+        solve += float(np.nansum(col)) if len(col) else 0.0
+    stages.setdefault("logging", 0.0)
+    return _timing(stages, ego_stage, ticks, rows, solve)
+
+
+def write_run(out_dir: Path, fleet: Fleet, summary: dict) -> None:
     """Metrics into the summary and per-tick columns; then the files, summary last."""
-    traj, traffic = trajectory.frame(), traffic_log.frame()
-    measured, per_tick = metrics.compute(traj, traffic, cfg.vehicle, cfg.metrics)
-    # The live footprint check (every SUMO step, with fault) and the planner's completed
-    # changes stay authoritative; the log-based ones go under their own names.
-    measured["logged_collisions"] = measured.pop("collisions")
-    measured["logged_collision_events"] = measured.pop("collision_events")
-    measured["lane_index_changes"] = measured.pop("lane_changes")
-    summary.update(measured)
-    if summary["lane_changes"] is None:  # planners without a change flag: the lane index's
-        summary["lane_changes"] = measured["lane_index_changes"]
-    write_parquet(out_dir / "trajectory.parquet", pd.concat([traj, per_tick], axis=1))
-    write_parquet(out_dir / "traffic.parquet", traffic)
+    trajs, traffics = [], []
+    single = _single(fleet)
+    for c in fleet.vehicles:
+        traj, traffic, measured = vehicle_frames(c)
+        trajs.append(traj)
+        traffics.append(traffic)
+        _merge_measured(summary if single else _entry(summary, c.vid), measured)
+    if not single:
+        summary.update(_totals(summary["vehicles"]))
+    write_parquet(out_dir / "trajectory.parquet", _concat(trajs, _empty_trajectory()))
+    write_parquet(out_dir / "traffic.parquet", _concat(traffics, _empty_traffic()))
     write_json(out_dir / "summary.json", metrics.json_safe(summary))
 
 
-def _other(collision: dict, ego_id: str) -> str:
-    return collision["victim"] if collision["collider"] == ego_id else collision["collider"]
+def _single(fleet: Fleet) -> bool:
+    """One named vehicle, driven: the one-ego summary."""
+    return _one_named(fleet) and len(fleet.vehicles) == 1
 
 
-def _log_traffic(log: ColumnLog, t: float, traffic) -> None:
-    if len(traffic):
-        log.extend(
-            t=t, id=np.array(traffic.ids, dtype=object), x=traffic.x, y=traffic.y,
-            yaw=traffic.yaw, speed=traffic.speed, accel=traffic.accel, s=traffic.s,
-            d=traffic.d, lane=traffic.lane, length=traffic.length, width=traffic.width,
-        )  # fmt: skip
+def _entry(summary: dict, vid: str) -> dict:
+    return next(e for e in summary["vehicles"] if e["id"] == vid)
 
 
-def _check_contacts(
-    t, pose, s, d, mode, traffic, cfg: SimConfig, tracker: _CollisionTracker
-) -> None:
-    """Our own footprint check of the ego against every perceived vehicle.
-
-    A contact counts as caused by the other vehicle (``ego_at_fault`` false) when it
-    came from behind in the ego's lane while the ego was not changing lane.
-    """
-    v = cfg.vehicle
-    shift = v.cg_to_front - 0.5 * v.length  # CG -> footprint centre, along the heading
-    cx, cy = pose.x + shift * math.cos(pose.yaw), pose.y + shift * math.sin(pose.yaw)
-    near = _within_reach(cx, cy, 0.5 * math.hypot(v.length, v.width), traffic)
-    if not near.size:
-        tracker.update(t, {})
-        return
-    ego = corners(cx, cy, pose.yaw, v.length, v.width)
-    others = corners(traffic.x[near], traffic.y[near], traffic.yaw[near],
-                     traffic.length[near], traffic.width[near])  # fmt: skip
-    hit = near[overlaps(ego, others)]
-    touching = {}
-    for i in hit:
-        rel = np.array([math.cos(pose.yaw), math.sin(pose.yaw)]) * pose.speed
-        rel -= np.array([math.cos(traffic.yaw[i]), math.sin(traffic.yaw[i])]) * traffic.speed[i]
-        from_behind = traffic.s[i] < s and abs(traffic.d[i] - d) < _REAR_END_OFFSET
-        touching[traffic.ids[i]] = {
-            "relative_speed_mps": float(np.hypot(*rel)),
-            "ego_mode": mode,
-            "ego_at_fault": not (from_behind and mode != "change"),
-        }
-    tracker.update(t, touching)
+def _merge_measured(into: dict, measured: dict) -> None:
+    """The log-based figures; the live footprint check (every SUMO step, with fault) and
+    the planner's completed changes stay authoritative, the log-based ones get own names."""
+    measured = dict(measured)
+    measured["logged_collisions"] = measured.pop("collisions")
+    measured["logged_collision_events"] = measured.pop("collision_events")
+    measured["lane_index_changes"] = measured.pop("lane_changes")
+    into.update(measured)
+    if into.get("lane_changes") is None:  # planners without a change flag: the lane index's
+        into["lane_changes"] = measured["lane_index_changes"]
 
 
-def _within_reach(cx: float, cy: float, radius: float, traffic) -> np.ndarray:
-    """Indices of the vehicles whose footprint could touch a body of circumradius
-    ``radius`` [m] centred at (cx, cy): the broad phase before the footprint test.
-
-    Each rectangle lies inside its circumscribed circle, so centres further apart than
-    the two radii cannot overlap; the 1e-6 m slack keeps rounding on the safe side, so
-    the footprint test sees every vehicle that could touch (identical results)."""
-    reach = radius + 0.5 * np.hypot(traffic.length, traffic.width) + 1e-6
-    return np.flatnonzero((traffic.x - cx) ** 2 + (traffic.y - cy) ** 2 <= reach * reach)
+def _concat(frames: list[pd.DataFrame], empty: pd.DataFrame) -> pd.DataFrame:
+    frames = [f for f in frames if len(f)]
+    return pd.concat(frames, ignore_index=True) if frames else empty
 
 
-def _max_abs(values: np.ndarray) -> float:
-    """max |x| ignoring NaN (the sumo ego has no tracking columns); 0 when empty."""
-    finite = values[np.isfinite(values)]
-    return float(np.max(np.abs(finite))) if finite.size else 0.0
+def _empty_trajectory() -> pd.DataFrame:
+    cols = {"id": object, **TRAJECTORY_COLUMNS}
+    frame = pd.DataFrame({c: pd.Series(dtype=dt) for c, dt in cols.items()})
+    for c in metrics.PER_TICK_COLUMNS:
+        frame[c] = pd.Series(dtype=float)
+    return frame
 
 
-def _summary(
-    request, cfg, trajectory: ColumnLog, status, ended_by, info, ego_collisions,
-    sumo_collisions, teleports, removed, failures, wall_time, lane_changes,
-) -> dict:  # fmt: skip
-    """What the run was and how it ended; metrics.compute adds the measured figures."""
-    t = trajectory.column("t")
-    duration = float(t[-1] - t[0]) if len(t) > 1 else 0.0
-    return {
+def _empty_traffic() -> pd.DataFrame:
+    cols = {"ego_id": object, **TRAFFIC_COLUMNS}
+    return pd.DataFrame({c: pd.Series(dtype=dt) for c, dt in cols.items()})
+
+
+_SUMMED = ("tet_s", "tit_s2", "distance_m", "lane_changes", "solver_failures",
+           "planner_fallbacks", "emergency_brakings", "red_lights_passed", "signals_passed",
+           "junction_conflicts", "lane_change_episodes")  # fmt: skip
+_MINIMA = ("min_ttc_s", "min_ttc_2d_s", "min_thw_s", "min_gap_m")
+_MAXIMA = ("max_drac_mps2", "peak_lat_accel_mps2", "peak_long_jerk_mps3",
+           "peak_lat_jerk_mps3", "peak_tracking_error_m", "peak_lane_offset_m")  # fmt: skip
+
+
+def _totals(vehicles: list[dict]) -> dict:
+    """The run's figures over its controlled vehicles: counts summed, extremes of the
+    extremes, speeds and tracking errors weighted by each vehicle's controller ticks."""
+    out: dict = {}
+    for key in _SUMMED:
+        out[key] = sum(_num(v.get(key), 0.0) for v in vehicles)
+    for key in _MINIMA:
+        out[key] = min((_num(v.get(key), math.inf) for v in vehicles), default=math.inf)
+    for key in _MAXIMA:
+        out[key] = max((_num(v.get(key), 0.0) for v in vehicles), default=0.0)
+    ticks = np.array([v["controller_ticks"] for v in vehicles], dtype=float)
+    if ticks.sum() > 0:
+        speed = np.array([_num(v.get("mean_speed_mps"), 0.0) for v in vehicles])
+        rms = np.array([_num(v.get("rms_tracking_error_m"), 0.0) for v in vehicles])
+        out["mean_speed_mps"] = float(np.dot(ticks, speed) / ticks.sum())
+        out["rms_tracking_error_m"] = float(np.sqrt(np.dot(ticks, rms**2) / ticks.sum()))
+    else:
+        out["mean_speed_mps"] = out["rms_tracking_error_m"] = math.nan
+    return out
+
+
+def _num(value, default: float) -> float:
+    """A figure as a float; None or NaN (no value) as ``default``."""
+    if isinstance(value, int | float) and not (isinstance(value, float) and math.isnan(value)):
+        return float(value)
+    return default
+
+
+def fleet_summary(fleet: Fleet, status: str, ended_by: str,
+                  request: RunRequest | None = None) -> dict:  # fmt: skip
+    """What the run was and how it ended; ``write_run`` adds the measured figures. One
+    controlled vehicle: its figures at the top level (the one-ego summary); several: per
+    vehicle under ``vehicles`` and the run's totals at the top."""
+    wall = time.perf_counter() - fleet.wall_start
+    head = {
         "status": status,
         "ended_by": ended_by,
-        "sumocfg": str(Path(request.sumocfg).resolve()),
-        "ego_id": request.ego_id,
-        "seed": request.seed,
-        "versions": {
-            "sumo": sumo_version(),
-            "sumo_apf": __version__,
-            "clarabel": importlib.metadata.version("clarabel"),
-        },
-        **info,
+        "sumocfg": str(Path(request.sumocfg).resolve()) if request else fleet.setup.where,
+        "seed": request.seed if request else fleet.setup.seed,
+        "versions": {"sumo": sumo_version(), "sumo_apf": __version__,
+                     "clarabel": importlib.metadata.version("clarabel")},  # fmt: skip
+    }
+    if _single(fleet):
+        out = _one_ego_summary(fleet, head, ended_by, wall)
+    else:
+        out = _fleet_summary(fleet, head, wall)
+    out["timing"] = _fleet_timing(fleet)
+    return out
+
+
+def _one_ego_summary(fleet: Fleet, head: dict, ended_by: str, wall: float) -> dict:
+    c = fleet.vehicles[0]
+    v = c.vehicle
+    duration = _duration(v)
+    return {
+        **head, "ego_id": c.vid, **v.info,
         "simulated_duration_s": duration,
         "route_completed": ended_by == "route completed",
-        "collisions": len(ego_collisions.events),
-        "collision_events": ego_collisions.events,
-        "sumo_collisions": len(sumo_collisions.events),
-        "sumo_collision_events": sumo_collisions.events,
-        "teleports": len(teleports),
-        "teleport_events": teleports,
-        "ego_teleported": any(e["id"] == request.ego_id for e in teleports),
-        "removed_vehicles": len(removed),
-        "removed_vehicle_events": removed,
-        "solver_failures": int(failures),
-        "planner": request.planner,
-        "lane_changes": lane_changes,
-        "planner_fallbacks": int(np.sum(trajectory.column("plan_fallback"))),
-        "peak_lane_offset_m": _max_abs(trajectory.column("lane_offset")),
-        "wall_time_s": wall_time,
-        "real_time_factor": duration / wall_time if wall_time > 0 else 0.0,
-        "config": cfg.to_dict(),
-    }
+        **v.figures(),
+        "teleports": len(fleet.teleports), "teleport_events": fleet.teleports,
+        "ego_teleported": any(e["id"] == c.vid for e in fleet.teleports),
+        "planner": fleet.setup.planner,
+        "wall_time_s": wall,
+        "real_time_factor": duration / wall if wall > 0 else 0.0,
+        "config": v.cfg.to_dict(),
+    }  # fmt: skip
+
+
+def _fleet_summary(fleet: Fleet, head: dict, wall: float) -> dict:
+    duration = float(fleet.api.simulation.getTime()) - fleet.begin_time
+    vehicles = [_vehicle_entry(c) for c in fleet.vehicles]
+    pairs = _pair_collisions(fleet)
+    return {
+        **head, "planner": fleet.setup.planner, "selection": fleet.select.describe(),
+        "simulated_duration_s": duration,
+        "controlled_vehicles": len(vehicles),
+        "vehicles_failed": sum(e["status"] == "failed" for e in vehicles),
+        "vehicles_completed_route": sum(e["route_completed"] for e in vehicles),
+        "declined_vehicles": len(fleet.declined), "declined": fleet.declined,
+        "not_departed": sorted(set(fleet.select.ids) - {c.vid for c in fleet.vehicles}),
+        "collisions": len(pairs), "collision_events": pairs,
+        "sumo_collisions": len(fleet.network_collisions.events),
+        "sumo_collision_events": fleet.network_collisions.events,
+        "teleports": len(fleet.teleports), "teleport_events": fleet.teleports,
+        "wall_time_s": wall,
+        "real_time_factor": duration / wall if wall > 0 else 0.0,
+        "vehicles": vehicles,
+        "config": fleet.setup.config.to_dict(),
+    }  # fmt: skip
+
+
+def _duration(v) -> float:
+    t = v.trajectory.column("t")
+    return float(t[-1] - t[0]) if len(t) > 1 else 0.0
+
+
+def _vehicle_entry(c: Controlled) -> dict:
+    v = c.vehicle
+    return {
+        "id": c.vid, "status": _vehicle_status(c), "taken_over_s": c.taken_over_s,
+        "released_s": c.released_s, "released_why": c.released_why,
+        "route_completed": c.released_why == "route completed",
+        "simulated_duration_s": _duration(v), "controller_ticks": len(v.trajectory),
+        **v.figures(),
+    }  # fmt: skip
+
+
+def _pair_collisions(fleet: Fleet) -> list[dict]:
+    """Contacts of controlled vehicles, one per pair and onset (two controlled vehicles
+    both see theirs), with the controlled vehicles whose check found them at fault."""
+    seen = sorted(((e["t"], c.vid, e) for c in fleet.vehicles for e in c.vehicle.contacts.events),
+                  key=lambda item: item[:2])  # fmt: skip
+    merged: dict[tuple[str, str], dict] = {}
+    out = []
+    for _, vid, e in seen:
+        pair = tuple(sorted((vid, e["other"])))
+        last = merged.get(pair)
+        if last is not None and e["t"] - last["t"] <= fleet.step_length + 1e-9:
+            if e["ego_at_fault"] and vid not in last["at_fault"]:
+                last["at_fault"].append(vid)
+            continue
+        event = {"t": e["t"], "vehicles": list(pair),
+                 "relative_speed_mps": e["relative_speed_mps"],
+                 "at_fault": [vid] if e["ego_at_fault"] else []}  # fmt: skip
+        merged[pair] = event
+        out.append(event)
+    return out

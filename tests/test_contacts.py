@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from sumo_apf import cosim
+from sumo_apf import controlled
 from sumo_apf.config import default_config
 from sumo_apf.geometry.footprint import corners, overlaps
 from sumo_apf.perception import Neighbours
@@ -26,8 +26,8 @@ def test_broad_phase_gives_the_footprint_tests_contacts(seed):
     traffic = Neighbours(tuple(f"v{i}" for i in range(n)), x, y, yaw, rng.uniform(0, 30, n),
                          np.zeros(n), length, width, rng.uniform(-20, 20, n),
                          rng.uniform(-4, 4, n), np.zeros(n, dtype=int))  # fmt: skip
-    tracker = cosim._CollisionTracker()
-    cosim._check_contacts(1.0, pose, 0.0, 0.0, "keep", traffic, cfg, tracker)
+    tracker = controlled.CollisionTracker()
+    controlled.check_contacts(1.0, pose, 0.0, 0.0, "keep", traffic, cfg, tracker)
     shift = v.cg_to_front - 0.5 * v.length
     ego = corners(pose.x + shift * math.cos(pose.yaw), pose.y + shift * math.sin(pose.yaw),
                   pose.yaw, v.length, v.width)  # fmt: skip

@@ -52,9 +52,9 @@ def test_drives_whole_route_in_lane_at_70_kmh(which, request):
 
 def test_outputs_are_complete_and_typed(curve_run):
     summary, traj, out = curve_run
-    assert list(traj.columns) == [*TRAJECTORY_COLUMNS, *PER_TICK_COLUMNS]
+    assert list(traj.columns) == ["id", *TRAJECTORY_COLUMNS, *PER_TICK_COLUMNS]
     traffic = pd.read_parquet(out / "traffic.parquet")
-    assert list(traffic.columns) == list(TRAFFIC_COLUMNS)
+    assert list(traffic.columns) == ["ego_id", *TRAFFIC_COLUMNS]
     assert len(traffic) > 0 and traffic["id"].str.startswith("left").any()
     assert not traj[list(TRAJECTORY_COLUMNS)].isna().any().any()
     # one row per controller tick (20 ms)

@@ -146,7 +146,7 @@ def test_ctrl_c_exits_130_and_leaves_a_folder_marked_interrupted(tmp_path):
     # and far from the route's end.
     assert last_t - 0.1 <= traj["t"].max() < last_t + 10.0
     assert traj["s"].max() < 0.5 * summary["route_length_m"]
-    assert list(traffic.columns) == list(cosim.TRAFFIC_COLUMNS)
+    assert list(traffic.columns) == ["ego_id", *cosim.TRAFFIC_COLUMNS]
     assert (traffic["t"] <= traj["t"].max()).all()
 
 

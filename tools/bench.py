@@ -233,12 +233,12 @@ def _synthetic_context(n: int, rng) -> tuple:
 
 def perception_bench(counts=(30, 50, 100, 200), cycles: int = 300) -> dict[int, dict]:
     """[ms] per SUMO step of perception (``SumoBridge.neighbours`` with the corridor) and
-    the contact check (``cosim._check_contacts``) against the number of vehicles in range,
+    the contact check (``controlled.check_contacts``) against the number of vehicles in range,
     on synthetic traffic (``_synthetic_context``); medians over ``cycles``."""
     import time
     from types import SimpleNamespace
 
-    from sumo_apf import cosim
+    from sumo_apf import controlled
     from sumo_apf.config import default_config
     from sumo_apf.sumo.bridge import SumoBridge
 
@@ -252,13 +252,13 @@ def perception_bench(counts=(30, 50, 100, 200), cycles: int = 300) -> dict[int, 
             vehicle=SimpleNamespace(getContextSubscriptionResults=lambda _, r=results: r),
         )
         bridge = SumoBridge(api, "ego", cfg.vehicle, cfg.ego.perception_range)
-        tracker = cosim._CollisionTracker()
+        tracker = controlled.CollisionTracker()
         per, con = [], []
         for k in range(cycles):
             t0 = time.perf_counter()
             traffic = bridge.neighbours(line, layout, corridor, s_ego)
             t1 = time.perf_counter()
-            cosim._check_contacts(0.05 * k, pose, s_ego, 0.0, "keep", traffic, cfg, tracker)
+            controlled.check_contacts(0.05 * k, pose, s_ego, 0.0, "keep", traffic, cfg, tracker)
             t2 = time.perf_counter()
             per.append(t1 - t0)
             con.append(t2 - t1)

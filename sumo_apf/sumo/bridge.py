@@ -101,34 +101,6 @@ class SumoBridge:
         )  # fmt: skip
         self._context_domain = tc.CMD_GET_VEHICLE_VARIABLE
 
-    def ego_present(self) -> bool:
-        return self.ego_id in self.api.vehicle.getIDList()
-
-    def step(self) -> None:
-        """One SUMO step.
-
-        A TraCI ``remove`` of the ego makes the step's update of the ego's context
-        subscription fail on the unknown vehicle (the step itself is done): that is the
-        ego gone (``ego_present`` tells), not an error of the run.
-        """
-        try:
-            self.api.simulationStep()
-        except self.api.TraCIException:
-            if self.ego_present():
-                raise
-
-    def why_ego_left(self) -> str:
-        """Why the ego is gone after a step: a teleport, its route ended, or a removal.
-
-        A teleport first: one past the end of the route also lists the ego as arrived,
-        but it did not drive there (a jam behind a stopped car on the last edge)."""
-        sim = self.api.simulation
-        if self.ego_id in sim.getStartingTeleportIDList():
-            return "ego teleported by SUMO"
-        if self.ego_id in sim.getArrivedIDList():
-            return "route completed"
-        return "ego removed from the simulation"
-
     def route_ahead(self) -> float:
         """[m] from the ego's front bumper to the end of its route, along it."""
         veh = self.api.vehicle
@@ -136,21 +108,15 @@ class SumoBridge:
         end = self.api.lane.getLength(f"{last}_0")
         return float(veh.getDrivingDistance(self.ego_id, last, end))
 
-    def vanished(self, perceived: tuple[str, ...], now: tuple[str, ...]) -> list[str]:
-        """Vehicles perceived last step that left the simulation without arriving or
-        teleporting (removed through TraCI or by SUMO); sorted."""
-        gone = set(perceived).difference(now)
-        if not gone:
-            return []
-        sim = self.api.simulation
-        accounted = {*self.api.vehicle.getIDList(), *sim.getArrivedIDList(),
-                     *sim.getStartingTeleportIDList()}  # fmt: skip
-        return sorted(gone - accounted)
-
     def subscribe(self) -> None:
         """Read the vehicles within the perception range of the ego every step."""
         self.api.vehicle.subscribeContext(
             self.ego_id, self._context_domain, self.perception_range, list(self._vars)
+        )
+
+    def unsubscribe(self) -> None:
+        self.api.vehicle.unsubscribeContext(
+            self.ego_id, self._context_domain, self.perception_range
         )
 
     def next_signals(self, front_s: float, reach: float) -> tuple[tuple[str, float, str], ...]:
@@ -185,6 +151,14 @@ class SumoBridge:
         veh.setLaneChangeMode(self.ego_id, 0)
         veh.setLength(self.ego_id, self.vehicle.length)
         veh.setWidth(self.ego_id, self.vehicle.width)
+
+    def give_back(self) -> None:
+        """SUMO drives the vehicle again: its default speed and lane-change modes and its
+        own car-following speed (the size we gave it stays)."""
+        veh = self.api.vehicle
+        veh.setSpeedMode(self.ego_id, 31)
+        veh.setLaneChangeMode(self.ego_id, 1621)
+        veh.setSpeed(self.ego_id, -1.0)
 
     def ego_pose(self) -> EgoPose:
         """The ego as SUMO placed it (used once, at departure)."""
@@ -264,19 +238,3 @@ class SumoBridge:
                 layout.next_present(s_est[feeder], lane[feeder]), lane[feeder]
             )
         return s, d, lane
-
-    def collisions(self) -> list[dict]:
-        """SUMO's own collision reports of this step that involve the ego."""
-        out = []
-        for c in self.api.simulation.getCollisions():
-            if self.ego_id in (c.collider, c.victim):
-                out.append(
-                    {
-                        "collider": c.collider,
-                        "victim": c.victim,
-                        "type": c.type,
-                        "collider_speed": float(c.colliderSpeed),
-                        "victim_speed": float(c.victimSpeed),
-                    }
-                )
-        return out

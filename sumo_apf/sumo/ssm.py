@@ -21,11 +21,15 @@ _DRAC_THRESHOLD = 3.0  # [m/s^2] SUMO's default: a DRAC above this is a conflict
 _PET_THRESHOLD = 2.0  # [s] SUMO's default: a PET below this is a conflict
 
 
-def ssm_options(ego_id: str, out_dir: Path, cfg: SimConfig) -> tuple[str, ...]:
-    """SUMO options that attach the SSM device to the ego only (TTC, DRAC, PET), with
-    the TTC threshold ``cfg.metrics.ssm_ttc`` and the range ``cfg.ego.perception_range``."""
+def ssm_options(ids: str | tuple[str, ...], out_dir: Path, cfg: SimConfig) -> tuple[str, ...]:
+    """SUMO options that attach the SSM device (TTC, DRAC, PET) to the vehicles ``ids``,
+    or to every vehicle when ``ids`` is empty (a run that drives a share of the traffic:
+    the whole network's encounters), with the TTC threshold ``cfg.metrics.ssm_ttc`` and
+    the range ``cfg.ego.perception_range``."""
+    ids = (ids,) if isinstance(ids, str) else ids
+    who = ("--device.ssm.explicit", ",".join(ids)) if ids else ("--device.ssm.probability", "1")
     return (
-        "--device.ssm.explicit", ego_id,
+        *who,
         "--device.ssm.measures", "TTC DRAC PET",
         "--device.ssm.thresholds", f"{cfg.metrics.ssm_ttc!r} {_DRAC_THRESHOLD} {_PET_THRESHOLD}",
         "--device.ssm.range", f"{cfg.ego.perception_range!r}",
