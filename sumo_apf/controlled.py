@@ -315,6 +315,11 @@ class ControlledVehicle:
             return
         self.bridge.give_back()
 
+    def path_length(self) -> float:
+        """[m] length of the path its centre of gravity drove while controlled."""
+        x, y = self.trajectory.column("x"), self.trajectory.column("y")
+        return float(np.hypot(np.diff(x), np.diff(y)).sum())
+
     def _log_traffic(self, t: float) -> None:
         traffic = self.traffic
         if len(traffic):

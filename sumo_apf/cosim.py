@@ -119,7 +119,7 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
             write_run(request.out_dir, fleet, summary)
     # SUMO writes its trip and SSM files when the simulation closes
     hours = summary["simulated_duration_s"] / 3600.0
-    controlled = {c.vid for c in fleet.vehicles}
+    controlled = {c.vid: c.vehicle.path_length() for c in fleet.vehicles}
     summary["network"] = read_tripinfo(request.out_dir / TRIPINFO_FILE, controlled, hours)
     if request.ssm:
         summary.update(read_ssm(request.out_dir / SSM_FILE, cfg.metrics.ssm_ttc))

@@ -41,15 +41,23 @@ def _group(trips: list[tuple[float, float, float, bool]], hours: float) -> dict:
     }
 
 
-def read_tripinfo(path: Path, controlled: set[str], hours: float) -> dict:
+def read_tripinfo(path: Path, controlled: dict[str, float], hours: float) -> dict:
     """``{"controlled": ..., "sumo": ..., "all": ...}`` figures of SUMO's tripinfo file
-    (empty groups when SUMO wrote none); ``hours`` [h] the simulated time."""
+    (empty groups when SUMO wrote none); ``hours`` [h] the simulated time.
+
+    ``controlled``: id -> [m] the distance each controlled vehicle drove by its own log.
+    SUMO's routeLength of a vehicle placed by moveToXY adds up the route positions SUMO
+    maps it to, which jump when a lane change is mapped across an edge boundary (seen:
+    1165 m for a trip of 464 m), so the log's distance replaces it."""
     groups: dict[str, list] = {"controlled": [], "sumo": []}
     if Path(path).is_file():
         for el in ET.parse(path).getroot().iter("tripinfo"):
             trip = (float(el.get("duration", 0.0)), float(el.get("routeLength", 0.0)),
                     float(el.get("timeLoss", 0.0)), float(el.get("arrival", -1.0)) >= 0)
-            groups["controlled" if el.get("id") in controlled else "sumo"].append(trip)
+            vid = el.get("id")
+            if vid in controlled:
+                trip = (trip[0], controlled[vid], trip[2], trip[3])
+            groups["controlled" if vid in controlled else "sumo"].append(trip)
     out = {name: _group(trips, hours) for name, trips in groups.items()}
     out["all"] = _group(groups["controlled"] + groups["sumo"], hours)
     return out
