@@ -59,7 +59,6 @@ fixed; a call writes q and b only.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import time
 from dataclasses import dataclass
@@ -72,17 +71,19 @@ from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import EgoObservation, Neighbours
 from sumo_apf.planning.apf import HazardField, Obstacle
-from sumo_apf.planning.gdm import Descent, GdmPath, keep_clear
-from sumo_apf.planning.lane_keep import anti_slip_speed
-from sumo_apf.planning.road_speed import RoadSpeed
+from sumo_apf.planning.gdm import (
+    SPEED_FLOOR,
+    Descent,
+    GdmPath,
+    descend,
+    difference,
+    keep_clear,
+    smoothing_settings,
+)
+from sumo_apf.planning.scaffold import PlanningRoad
 from sumo_apf.planning.speed import SpeedPlan, solver_settings, speed_along
 from sumo_apf.qp import PersistentQp
 from sumo_apf.reference import PlanInfo, ReferenceTrajectory
-
-_BACK = 10.0  # [m] reference kept behind the ego so the tracker can interpolate around it
-_SPACING = 1.0  # [m] reference sample spacing along s
-_SPEED_FLOOR = 1.0  # [m/s] as gdm.py: the smoothing length and eq 16 use at least this
-
 
 # ============================================================================ eq 34
 
@@ -173,67 +174,22 @@ class CoupledDescent:
 def coupled_descent(
     field: HazardField, s0: float, d0: float, s_goal: float, vehicle: VehicleParams
 ) -> CoupledDescent:
-    """Raw GDM from (s0, d0) [m] to s_goal [m] over the coupled ``field``.
-
-    P_A's s-term is taken as |s - s_goal| / scale (the field's own aims 0.5 S_s past
-    obstacles[0]); the rest is ``field``'s gradient. Numerics as ``gdm.descend``.
-    """
-    p = field.params
-    gamma, eta, scale = p.step_length, p.min_forward_share, p.attraction_scale
-    aim = field.aim_s
-    half_l, half_w = 0.5 * vehicle.length, 0.5 * vehicle.width
-    boxes = [(o.s, o.d, 0.5 * o.length + half_l, 0.5 * o.width + half_w) for o in field.obstacles]
-    s, d = float(s0), float(d0)
-    out_s, out_d, back = [s], [d], []
-    starts = [sec.s_start for sec in field.layout.sections]
-    d_t = float(field.target_centre(s))
-    next_section = min((x for x in starts if x > s), default=math.inf)
-    reached = trapped = False
-    steps = 0
-    while steps < p.max_steps:
-        gs, gd, hdd = field.gradient_hessian_at(s, d)
-        if aim is not None:  # swap the field's aim for the goal ahead
-            gs -= ((s > aim) - (s < aim)) / scale
-        gs -= 1.0 / scale  # s < s_goal inside the loop
-        fs, fd = -gs, -gd
-        norm = math.hypot(fs, fd)
-        if norm == 0.0:
-            back.append(True)
-            trapped = True
-            break
-        back.append(fs <= 0.0)
-        fs = max(fs, eta * norm)
-        ds = gamma * fs / norm
-        dd = ds * fd / (fs + ds * max(hdd, 0.0))
-        if (d_t - d) * (d_t - d - dd) < 0.0:
-            dd = d_t - d
-        s, d = s + ds, d + dd
-        steps += 1
-        out_s.append(s)
-        out_d.append(d)
-        if s >= next_section:
-            d_t = float(field.target_centre(s))
-            next_section = min((x for x in starts if x > s), default=math.inf)
-        if any(abs(s - bs) <= hl and abs(d - bd) <= hw for bs, bd, hl, hw in boxes):
-            trapped = True
-            break
-        if s >= s_goal:
-            reached = True
-            break
-    full_s, full_d = np.array(out_s), np.array(out_d)
-    keep = full_s.size
-    if not reached:
-        trapped = True
-        flags = np.array(back, bool)  # flags[i]: the raw F_s <= 0 at point i
-        if flags[-1]:
+    """Raw GDM from (s0, d0) [m] to s_goal [m] over the coupled ``field``: ``gdm.descend``
+    aiming at the goal, trapped where the ego's footprint reaches an obstacle's, and a
+    trapped path cut at the local minimum's edge (module docstring, step 3)."""
+    raw = descend(field, s0, d0, goal_s=s_goal,
+                  footprint=(0.5 * vehicle.length, 0.5 * vehicle.width))  # fmt: skip
+    keep = raw.s.size
+    if not raw.converged:
+        if raw.backward[-1]:
             # keep up to the first point of the final stretch of non-positive F_s
-            free = np.flatnonzero(~flags)
+            free = np.flatnonzero(~raw.backward)
             keep = int(free[-1]) + 2 if free.size else 1
         else:
-            keep = full_s.size - 1  # drop the point inside the footprint
+            keep = raw.s.size - 1  # drop the point inside the footprint
         keep = max(keep, 1)
-    descent = Descent(full_s[:keep], full_d[:keep], reached, steps)
-    return CoupledDescent(descent, trapped, full_s, full_d)
+    kept = Descent(raw.s[:keep], raw.d[:keep], raw.converged, raw.steps, raw.trapped)
+    return CoupledDescent(kept, not raw.converged, raw.s, raw.d)
 
 
 class ReplannedSmoother:
@@ -266,7 +222,7 @@ class ReplannedSmoother:
         self.h = float(apf.path_spacing)
         n = max(int(math.ceil(length / self.h)) + 1, 7)
         self.n = n
-        D3 = _difference(n, 3) / self.h**3
+        D3 = difference(n, 3, self.h)
         eye = sp.eye(n, format="csc")
         self._jerk = sp.triu(sp.csc_matrix(D3.T @ D3), format="csc")
         # d_0 = d0, d_1 - d_0 = slope h at the ego; d = d_end on the last three samples
@@ -276,7 +232,7 @@ class ReplannedSmoother:
         )
         A = sp.vstack([E, eye, -eye], format="csc")
         P = 2.0 * self.h * (eye + self._jerk)  # pattern: diagonal + jerk band
-        self._qp = PersistentQp(P, A, n_eq=5, settings=_smoothing_settings())
+        self._qp = PersistentQp(P, A, n_eq=5, settings=smoothing_settings())
         pattern = self._qp.P_pattern
         # values of the two terms in P's data order (same pattern: eye is in the band)
         self._eye_data = _on_pattern(pattern, sp.triu(eye, format="csc"))
@@ -296,7 +252,7 @@ class ReplannedSmoother:
         s0, d0 = float(raw.s[0]), float(raw.d[0])
         s = s0 + self.offsets
         y = np.interp(s, raw.s, raw.d)
-        ell = max(p.min_smoothing_length, max(speed, _SPEED_FLOOR) * p.smoothing_time)
+        ell = max(p.min_smoothing_length, max(speed, SPEED_FLOOR) * p.smoothing_time)
         early = self.offsets <= 3.0 * ell
         lo = np.full(n, raw.d.min()) + np.where(early, min(start_slope, 0.0) * ell, 0.0)
         hi = np.full(n, raw.d.max()) + np.where(early, max(start_slope, 0.0) * ell, 0.0)
@@ -318,12 +274,6 @@ class ReplannedSmoother:
         return s, d, True
 
 
-def _smoothing_settings():
-    s = solver_settings()
-    s.max_iter = 100
-    return s
-
-
 def _on_pattern(pattern: sp.csc_matrix, M: sp.csc_matrix) -> np.ndarray:
     """M's entries laid out in ``pattern.data`` order (0 where M has none)."""
     M = sp.csc_matrix(M)
@@ -333,13 +283,6 @@ def _on_pattern(pattern: sp.csc_matrix, M: sp.csc_matrix) -> np.ndarray:
         vals = np.asarray(M[rows, col].todense()).ravel()
         out[pattern.indptr[col] : pattern.indptr[col + 1]] = vals
     return out
-
-
-def _difference(n: int, order: int) -> sp.csr_matrix:
-    D = sp.eye(n, format="csr")
-    for _ in range(order):
-        D = D[1:] - D[:-1]
-    return D
 
 
 # ============================================================================ planner
@@ -362,9 +305,7 @@ class StandardPlanner:
 
     def __init__(self, cfg: SimConfig, line: ReferenceLine, layout: LaneLayout) -> None:
         self.cfg = cfg
-        self.line = line
-        self.layout = layout
-        self.road = RoadSpeed(line, layout, cfg.road, cfg.vehicle)
+        self.road = PlanningRoad(line, layout, cfg.road, cfg.vehicle)
         self.params: BaselineParams = cfg.baseline
         self.speed_planner = OptimalVelocityPlanner(self.params)
         self.smoother = ReplannedSmoother(cfg.apf, self.params.path_length + cfg.apf.settle_length)
@@ -386,16 +327,6 @@ class StandardPlanner:
             for i in sel
         )  # fmt: skip
 
-    def _lane_exists(self, lane: int, s0: float, s1: float) -> bool:
-        if lane < 0:
-            return False
-        s = np.linspace(s0, min(s1, self.line.length), 20)
-        return bool(np.all(self.layout.has_lane(s, lane)))
-
-    def lane_of(self, s: np.ndarray, d: np.ndarray) -> np.ndarray:
-        """[-] index of the lane holding each (s, d) (clamped to the road's lanes)."""
-        return self.layout.lane_of(s, d)
-
     def free_length(self, s0: float, lane: int, obstacles: tuple[Obstacle, ...]) -> float:
         """[m] how far ahead of s0 the centre of ``lane`` stays at the field's floor P_s,
         capped at ``path_length`` (the entry into the first repulsion contour G = 2 P_t)."""
@@ -403,7 +334,7 @@ class StandardPlanner:
         reach = math.log(1.0 / (2.0 * p.repulsion_threshold))  # c1 ds^2 + c2 dd^2 on G = 2 P_t
         free = self.params.path_length
         for o in obstacles:
-            c = float(self.layout.centre(o.s, lane))
+            c = float(self.road.centre(o.s, lane)[0])
             rest = reach - p.repulsion_d * (c - o.d) ** 2
             if rest <= 0.0:
                 continue
@@ -419,7 +350,7 @@ class StandardPlanner:
         lanes = [ego.lane]
         for side in self.cfg.strategy.passing_sides.split(","):
             lane = ego.lane + (1 if side == "left" else -1)
-            if self._lane_exists(lane, ego.s, reach):
+            if self.road.exists(lane, ego.s, reach):
                 lanes.append(lane)
         free = [self.free_length(ego.s, lane, obstacles) for lane in lanes]
         return lanes[int(np.argmax(free))]  # first of the longest: the ego's lane on ties
@@ -439,8 +370,8 @@ class StandardPlanner:
         t0 = time.perf_counter()
         obstacles = self._obstacles(ego, traffic)
         lane = self.target_lane(ego, obstacles)
-        field = HazardField(cfg.apf, self.layout, ego.speed, lane, obstacles)
-        slope = float(np.tan(ego.yaw - self.line.heading(ego.s)))
+        field = HazardField(cfg.apf, self.road.layout, ego.speed, lane, obstacles)
+        slope = float(np.tan(ego.yaw - self.road.line.heading(ego.s)))
         goal = ego.s + params.path_length
         raw = coupled_descent(field, ego.s, ego.d, goal, cfg.vehicle)
         d_raw = raw.descent
@@ -452,22 +383,22 @@ class StandardPlanner:
         path_time = time.perf_counter() - t0
 
         t0 = time.perf_counter()
-        v_max = min(self.road.desired(ego.s, ego.lane, cfg.ego.desired_speed), cfg.speed.max_speed)
+        desired = self.road.speed.desired(ego.s, ego.lane, cfg.ego.desired_speed)
+        v_max = min(desired, cfg.speed.max_speed)
         speed = self.speed_planner.plan(ego.speed, path_end, v_max)
         speed_time = time.perf_counter() - t0
 
         ahead = s_ref >= ego.s
-        mode = "change" if np.any(self.lane_of(s_ref[ahead], d_ref[ahead]) != ego.lane) else "keep"
+        changing = np.any(self.road.lane_of(s_ref[ahead], d_ref[ahead]) != ego.lane)
+        mode = "change" if changing else "keep"
         info = PlanInfo(path_time, speed_time, speed.status, fallback=not speed.ok)
         self.last = StandardPlan(path, lane, raw.trapped, path_end, speed, obstacles)
-        return self._reference(ego, s_ref, d_ref, speed, mode, self.nearest_ahead(ego, traffic),
-                               info)  # fmt: skip
+        v = speed_along(s_ref, ego.s, ego.speed, speed, cfg.fallback.brake_decel)
+        target = self.nearest_ahead(ego, traffic)
+        return self.road.reference(s_ref, d_ref, v, ego.lane, mode, target, info)
 
     def _reference_path(self, ego: EgoObservation, path: GdmPath) -> tuple[np.ndarray, ...]:
-        s = np.arange(ego.s - _BACK, ego.s + self.cfg.strategy.plan_length, _SPACING)
-        s = s[(s >= 0.0) & (s <= self.line.length)]
-        if s.size < 2:
-            s = np.array([max(ego.s - 1.0, 0.0), min(ego.s + 1.0, self.line.length)])
+        s = self.road.grid(ego.s, self.cfg.strategy.plan_length)
         d = np.interp(s, path.s, path.d)  # held beyond the end
         behind = s < path.s[0]  # continued along the path's first slope: no kink at the ego
         slope = (path.d[1] - path.d[0]) / (path.s[1] - path.s[0])
@@ -490,21 +421,3 @@ class StandardPlanner:
             if np.any(hit):
                 first = min(first, float(s[np.argmax(hit)]) - ego.s)
         return first - self.cfg.apf.standstill_distance
-
-    def _reference(
-        self,
-        ego: EgoObservation,
-        s: np.ndarray,
-        d: np.ndarray,
-        speed: SpeedPlan,
-        mode: str,
-        target_id: str,
-        info: PlanInfo,
-    ) -> ReferenceTrajectory:
-        v = speed_along(s, ego.s, ego.speed, speed, self.cfg.fallback.brake_decel)
-        ref = ReferenceTrajectory.from_frenet(self.line, s, d, v, mode, target_id, info)
-        limit = np.minimum(
-            anti_slip_speed(ref.curvature, self.cfg.vehicle.friction),
-            self.road.cap(s, ego.lane),
-        )
-        return dataclasses.replace(ref, speed=np.minimum(ref.speed, limit))

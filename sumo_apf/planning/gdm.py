@@ -18,7 +18,8 @@
    The lateral step never crosses the target centre D_target (the kink of |d - D_target|),
    it lands on it. The descent stops, converged, when s >= s_aim (0.5 S_s past the target
    obstacle, the minimum of P_A's s-term) and |d - D_target| <= settle_tolerance; else
-   after max_steps.
+   after max_steps. The standard method (``baseline``) runs the same loop towards a goal
+   point ahead, with a trap box grown by the ego's size (``descend``'s parameters).
 
 2. Smoothing (``smooth``). The raw polyline has a corner at every step and, in this
    field, crosses the lane line almost as a step where |s - s_o| ~ S_d (there A(s) has
@@ -59,7 +60,7 @@ from sumo_apf.config import GRAVITY, ApfParams, VehicleParams
 from sumo_apf.planning.apf import HazardField
 from sumo_apf.qp import PersistentQp, default_settings
 
-_SPEED_FLOOR = 1.0  # [m/s] below: the curvature bound of eq 16 uses this speed (no v = 0)
+SPEED_FLOOR = 1.0  # [m/s] below: the curvature bound of eq 16 uses this speed (no v = 0)
 
 
 @dataclass(frozen=True)
@@ -68,8 +69,11 @@ class Descent:
 
     s: np.ndarray  # [m] strictly increasing
     d: np.ndarray  # [m]
-    converged: bool  # settled on the target centre at or past the aim point
+    converged: bool  # reached its stop: settled past the aim point, or at the goal
     steps: int  # [-] descent steps taken
+    trapped: bool = False  # stopped in an obstacle's (grown) box or on a zero force
+    # backward[i]: the raw F_s <= 0 (eq 14 without the clamp stops or turns back) at point i
+    backward: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -116,25 +120,58 @@ class GdmPath:
         return inner * ca / one
 
 
-def descend(field: HazardField, s0: float, d0: float) -> Descent:
-    """Raw GDM from (s0, d0) over ``field`` (eq 14 with the forward clamp, see module)."""
-    if not field.obstacles:
+def descend(
+    field: HazardField,
+    s0: float,
+    d0: float,
+    goal_s: float | None = None,
+    footprint: tuple[float, float] = (0.0, 0.0),
+) -> Descent:
+    """Raw GDM from (s0, d0) [m] over ``field`` (eq 14 with the forward clamp, see module).
+
+    The two planners that descend differ only in these parameters:
+
+    * ``goal_s`` None (the paper's): P_A's s-term is the field's own, aiming 0.5 S_s past
+      the target obstacle, and the descent stops, converged, when it has settled on the
+      target centre past that aim point. A value [m] (the standard method): the s-term
+      aims at goal_s instead (the classic APF goal point ahead; a 1/100 forward pull
+      everywhere) and the descent stops, converged, once s >= goal_s.
+    * ``footprint`` [m] (half length, half width): added to every obstacle's half length
+      and half width in the trap test. The paper's planner passes 0: its only obstacle is
+      the target obstacle, the smoothing then keeps the ego's footprint clear of it
+      (``keep_clear``) and the speed QP keeps it clear of the others, so the test only
+      catches the clamp pushing the path point into the obstacle itself. The standard
+      method passes the ego's half size: its raw path is its only check against the
+      obstacles, so it is trapped where the ego's footprint would touch one (also where
+      a path is squeezed between two cars), and its S_f (eq 34) ends there.
+
+    Trapped (``Descent.trapped``): stopped in a grown box or on a zero force.
+    """
+    if goal_s is None and not field.obstacles:
         raise ValueError("GDM needs a target obstacle: the aim point of eq 9 refers to it")
     p = field.params
     gamma, eta, tol = p.step_length, p.min_forward_share, p.settle_tolerance
+    scale = p.attraction_scale
     aim = field.aim_s
-    boxes = [(o.s, o.d, 0.5 * o.length, 0.5 * o.width) for o in field.obstacles]
+    grow_l, grow_w = footprint
+    boxes = [(o.s, o.d, 0.5 * o.length + grow_l, 0.5 * o.width + grow_w) for o in field.obstacles]
     s, d = float(s0), float(d0)
-    out_s, out_d = [s], [d]
-    converged = False
+    out_s, out_d, backward = [s], [d], []
+    converged = trapped = False
     steps = 0
     d_t = float(field.target_centre(s))
     s_next_section = _next_section_start(field, s)
     while steps < p.max_steps:
         gs, gd, hdd = field.gradient_hessian_at(s, d)
+        if goal_s is not None:  # swap the field's aim for the goal ahead (s < goal_s here)
+            if aim is not None:
+                gs -= ((s > aim) - (s < aim)) / scale
+            gs -= 1.0 / scale
         fs, fd = -gs, -gd
         norm = math.hypot(fs, fd)
+        backward.append(fs <= 0.0)
         if norm == 0.0:
+            trapped = True
             break
         fs = max(fs, eta * norm)  # F_s / |F| >= eta: s always increases
         ds = gamma * fs / norm
@@ -148,15 +185,14 @@ def descend(field: HazardField, s0: float, d0: float) -> Descent:
         if s >= s_next_section:  # the target centre may move at a section boundary
             d_t = float(field.target_centre(s))
             s_next_section = _next_section_start(field, s)
-        trapped = False
-        for bs, bd, hl, hw in boxes:
-            trapped = trapped or (abs(s - bs) <= hl and abs(d - bd) <= hw)
-        if trapped:
-            break  # the clamp pushed the path into an obstacle: GDM's local minimum
-        if s >= aim and abs(d - d_t) <= tol:
-            converged = True
+        if any(abs(s - bs) <= hl and abs(d - bd) <= hw for bs, bd, hl, hw in boxes):
+            trapped = True  # the clamp pushed the path into an obstacle: a local minimum
             break
-    return Descent(np.array(out_s), np.array(out_d), converged, steps)
+        converged = (s >= aim and abs(d - d_t) <= tol) if goal_s is None else s >= goal_s
+        if converged:
+            break
+    return Descent(np.array(out_s), np.array(out_d), converged, steps, trapped,
+                   np.array(backward, dtype=bool))  # fmt: skip
 
 
 def smooth(
@@ -173,7 +209,7 @@ def smooth(
     """
     p = field.params
     h = p.path_spacing
-    v = max(field.ego_speed, _SPEED_FLOOR)
+    v = max(field.ego_speed, SPEED_FLOOR)
     s0, d0 = float(raw.s[0]), float(raw.d[0])
     n = int(math.ceil((raw.s[-1] + p.settle_length - s0) / h)) + 1
     s = s0 + h * np.arange(n)
@@ -265,14 +301,16 @@ def _next_section_start(field: HazardField, s: float) -> float:
     return min(starts) if starts else math.inf
 
 
-def _difference(n: int, order: int, h: float) -> sp.csr_matrix:
+def difference(n: int, order: int, h: float = 1.0) -> sp.csr_matrix:
+    """(n - order, n) order-th differences on a grid of spacing h [m], divided by h^order."""
     D = sp.eye(n, format="csr")
     for _ in range(order):
         D = D[1:] - D[:-1]
     return D / h**order
 
 
-def _qp_settings() -> clarabel.DefaultSettings:
+def smoothing_settings() -> clarabel.DefaultSettings:
+    """clarabel's settings of the smoothing QPs."""
     settings = default_settings()
     # Refinement costs ~40% of the solve and changes the optimum by < 1e-6 relative here.
     settings.iterative_refinement_enable = False
@@ -284,14 +322,14 @@ def _qp_structure(
     n: int, h: float, curvature_rows: bool
 ) -> tuple[sp.csc_matrix, sp.csc_matrix, sp.csc_matrix]:
     """(D3'D3, identity, A) of the smoothing QP on n points of spacing h (read-only)."""
-    D3 = _difference(n, 3, h)
+    D3 = difference(n, 3, h)
     eye = sp.eye(n, format="csc")
     E = eye[[0, 1, 2, n - 3, n - 2, n - 1]]
     # row 1: d_1 - d_0 (slope at the ego); row 2: d_2 - 2 d_1 + d_0 (its curvature)
     E = E + sp.csr_matrix(([-1.0, 1.0, -2.0], ([1, 2, 2], [0, 0, 1])), shape=E.shape)
     blocks = [E, eye, -eye]
     if curvature_rows:
-        D2 = _difference(n, 2, h)
+        D2 = difference(n, 2, h)
         blocks += [D2, -D2]
     return sp.csc_matrix(D3.T @ D3), eye, sp.vstack(blocks, format="csc")
 
@@ -320,7 +358,8 @@ def _smoothing_qp(
         P = 2.0 * h * (eye / ell**3 + jerk * ell**3)
         q = -2.0 * h * y / ell**3
         b = [b_eq, hi, -lo] + ([np.full(2 * (n - 2), kappa)] if curvature_rows else [])
-        result = PersistentQp(P, A, n_eq=6, settings=_qp_settings()).solve(q, np.concatenate(b))
+        qp = PersistentQp(P, A, n_eq=6, settings=smoothing_settings())
+        result = qp.solve(q, np.concatenate(b))
         if not result.ok:
             if curvature_rows:
                 return y.copy(), False
@@ -340,7 +379,7 @@ def _smoothing_spline(
     n = y.size
     if n < 7:
         return y.copy()
-    D3 = _difference(n, 3, h)
+    D3 = difference(n, 3, h)
     M = (sp.eye(n) / ell**6 + D3.T @ D3).tolil()
     rhs = y / ell**6
     pins = {0: start[0], 1: start[1], 2: start[2]}

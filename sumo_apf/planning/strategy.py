@@ -32,9 +32,9 @@ from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import EgoObservation, Neighbours
 from sumo_apf.planning.apf import HazardField, Obstacle
 from sumo_apf.planning.gdm import GdmPath, plan_path
-from sumo_apf.planning.lane_keep import anti_slip_speed
 from sumo_apf.planning.road_hazards import change_length, is_wall
 from sumo_apf.planning.road_speed import RoadSpeed
+from sumo_apf.planning.scaffold import PlanningRoad
 from sumo_apf.planning.speed import (
     CarFollowingMpc,
     LaneChangeSpeedPlanner,
@@ -45,8 +45,6 @@ from sumo_apf.planning.speed import (
 from sumo_apf.prediction_obstacles import PredictedTraffic, meeting_time, predict
 from sumo_apf.reference import PlanInfo, ReferenceTrajectory
 
-_BACK = 10.0  # [m] reference kept behind the ego so the tracker can interpolate around it
-_SPACING = 1.0  # [m] reference sample spacing along s
 _PREDICTION_STEP = 0.1  # [s] time step of the obstacle predictions
 
 
@@ -74,13 +72,11 @@ _MAX_LET_PASS = 3  # [-] a forced merge tries the gaps behind up to this many fo
 class ApfPlanner:
     def __init__(self, cfg: SimConfig, line: ReferenceLine, layout: LaneLayout) -> None:
         self.cfg = cfg
-        self.line = line
-        self.layout = layout
-        self.road = RoadSpeed(line, layout, cfg.road, cfg.vehicle)
+        self.road = PlanningRoad(line, layout, cfg.road, cfg.vehicle)
         # a forced merge may match the flow up to the lanes' own limits
         plain = dataclasses.replace(cfg.road, speed_limit_factor=1.0)
         self.road_limit = (
-            self.road if plain == cfg.road else RoadSpeed(line, layout, plain, cfg.vehicle)
+            self.road.speed if plain == cfg.road else RoadSpeed(line, layout, plain, cfg.vehicle)
         )
         self.lane_change_speed = LaneChangeSpeedPlanner(
             cfg.speed, cfg.vehicle, cfg.apf, cfg.longitudinal, qp=cfg.qp
@@ -97,10 +93,6 @@ class ApfPlanner:
         self.predicted: PredictedTraffic | None = None  # this cycle's; None: "none"
 
     # -- perception helpers -------------------------------------------------------------
-
-    def lane_centre(self, s: np.ndarray, lane: int) -> np.ndarray:
-        """[m] centre offset of ``lane`` at s; where it does not exist, the nearest lane's."""
-        return self.layout.centre(np.atleast_1d(s), lane)
 
     def leader(self, ego: EgoObservation, traffic: Neighbours, lane: int) -> Leader | None:
         """Nearest vehicle ahead whose centre is in ``lane``, within the leader range."""
@@ -129,7 +121,7 @@ class ApfPlanner:
         if self.prediction == "none":
             return None
         t = np.arange(0.0, self.cfg.planner.horizon + 1e-9, _PREDICTION_STEP)
-        return predict(traffic, t, self.prediction, self.line, self.layout)
+        return predict(traffic, t, self.prediction, self.road.line, self.road.layout)
 
     def _predicted_accel(self, accel: np.ndarray) -> np.ndarray:
         """[m/s^2] the others' accelerations as the mode predicts them (cv, lane: 0)."""
@@ -143,12 +135,6 @@ class ApfPlanner:
             return leader.speed
         return min(leader.speed, float(p.v[leader.index, -1]))
 
-    def _lane_exists(self, lane: int, s0: float, s1: float) -> bool:
-        if lane < 0:
-            return False
-        s = np.linspace(s0, min(s1, self.line.length), 20)
-        return bool(np.all(self.layout.has_lane(s, lane)))
-
     # -- the cycle ----------------------------------------------------------------------
 
     def plan(self, ego: EgoObservation, traffic: Neighbours) -> ReferenceTrajectory:
@@ -157,7 +143,7 @@ class ApfPlanner:
         self.predicted = self._predict(traffic)
         self._drop_a_path_left_behind(ego)
         if self.change is not None:
-            target_d = float(self.lane_centre(np.array([ego.s]), self.change.target_lane)[0])
+            target_d = float(self.road.centre(np.array([ego.s]), self.change.target_lane)[0])
             if abs(ego.d - target_d) < self.cfg.strategy.change_done_tolerance:
                 self.lane = self.change.target_lane
                 # Keep following the path's own settling tail: switching to the lane centre
@@ -171,7 +157,7 @@ class ApfPlanner:
             return self._continue_change(ego, traffic)
 
         leader = self.leader(ego, traffic, self.lane)
-        desired = self.road.desired(ego.s, self.lane, self.cfg.ego.desired_speed)
+        desired = self.road.speed.desired(ego.s, self.lane, self.cfg.ego.desired_speed)
         # A lane-end wall is a TO from one change length away, however fast the ego is
         horizon = self.cfg.strategy.target_horizon
         if leader is not None and is_wall(leader.id):
@@ -228,21 +214,21 @@ class ApfPlanner:
     def _candidate_lanes(self, ego: EgoObservation, traffic: Neighbours, to: Leader) -> list[int]:
         """Lanes to try, in the configured order: they exist along the manoeuvre and are
         worth it (their leader within D_t, if any, is faster than the TO)."""
-        lanes = []
+        lanes, layout = [], self.road.layout
         reach = ego.s + self.cfg.strategy.plan_length
-        needed = self.layout.changes_needed(ego.s, self.lane)
-        urgent = needed != 0 and float(self.layout.route_end(ego.s, self.lane)) - ego.s < (
+        needed = layout.changes_needed(ego.s, self.lane)
+        urgent = needed != 0 and float(layout.route_end(ego.s, self.lane)) - ego.s < (
             abs(needed) * max(ego.speed, 5.0) * self.cfg.road.urgency_time
         )
         for side in self.cfg.strategy.passing_sides.split(","):
             step = 1 if side == "left" else -1
             lane = self.lane + step
-            if not self._lane_exists(lane, ego.s, reach):
+            if not self.road.exists(lane, ego.s, reach):
                 continue
             if (urgent or is_wall(to.id)) and step * needed <= 0:
                 continue  # the route needs the other side: never away from it
-            closer = abs(self.layout.changes_needed(ego.s, lane)) < abs(needed)
-            if not closer and float(self.layout.route_end(ego.s, lane)) < reach + change_length(
+            closer = abs(layout.changes_needed(ego.s, lane)) < abs(needed)
+            if not closer and float(layout.route_end(ego.s, lane)) < reach + change_length(
                 ego.speed, self.cfg.road
             ):
                 continue  # a lane that ends before a change out of it could finish
@@ -262,10 +248,10 @@ class ApfPlanner:
         obstacle = Obstacle(
             s=s, d=d, length=float(traffic.length[i]), width=float(traffic.width[i]), speed=v,
         )  # fmt: skip
-        field = HazardField(self.cfg.apf, self.layout, ego.speed, target_lane, (obstacle,))
-        slope = float(np.tan(ego.yaw - self.line.heading(ego.s)))
+        field = HazardField(self.cfg.apf, self.road.layout, ego.speed, target_lane, (obstacle,))
+        slope = float(np.tan(ego.yaw - self.road.line.heading(ego.s)))
         # d'' of the ego's motion: its path curvature less the road's (small angles)
-        bend = ego.yaw_rate / max(ego.speed, 1.0) - float(self.line.curvature(ego.s))
+        bend = ego.yaw_rate / max(ego.speed, 1.0) - float(self.road.line.curvature(ego.s))
         path = plan_path(field, ego.s, ego.d, self.cfg.vehicle, slope, bend)
         return path if path.ok else None
 
@@ -299,14 +285,9 @@ class ApfPlanner:
                 return speed, let_pass
         return speed, ()
 
-    def _touches(self, s: np.ndarray, d: np.ndarray, lane: int) -> np.ndarray:
-        """Whether the ego's footprint at (s, d) reaches into ``lane``."""
-        reach = 0.5 * (self.layout.width(s, lane) + self.cfg.vehicle.width)
-        return np.abs(d - self.lane_centre(s, lane)) < reach
-
     def _entry(self, s: float, path: GdmPath, lane: int) -> float:
         """[m] from s to where the path's footprint enters ``lane`` (0 if it never does)."""
-        inside = self._touches(path.s, path.d, lane) & (path.s >= s)
+        inside = self.road.touches(path.s, path.d, lane) & (path.s >= s)
         return float(path.s[int(np.argmax(inside))] - s) if inside.any() else 0.0
 
     def _change_speed(
@@ -324,16 +305,16 @@ class ApfPlanner:
         )
         # The safety constraints hold while the change lasts (the paper's N_p = S_p / v):
         # up to where the path reaches the target centre, not along its settling tail.
-        target_d = self.lane_centre(path.s, target_lane)
+        target_d = self.road.centre(path.s, target_lane)
         arrived = np.abs(path.d - target_d) < self.cfg.strategy.change_done_tolerance
         arrived &= path.s > ego.s
         end = int(np.argmax(arrived)) + 1 if arrived.any() else len(path.s)
         end = max(end, 2)
-        curvature = path.curvature(self.line.curvature(path.s))[:end]
-        v_max = self.road.desired(ego.s, target_lane, self.cfg.ego.desired_speed)
+        curvature = path.curvature(self.road.line.curvature(path.s))[:end]
+        v_max = self.road.speed.desired(ego.s, target_lane, self.cfg.ego.desired_speed)
         v_target = None
         if merge:  # a merging driver matches the flow it joins, up to the lane's limit
-            v_max = max(v_max, float(self.layout.speed_limit(ego.s, target_lane)))
+            v_max = max(v_max, float(self.road.layout.speed_limit(ego.s, target_lane)))
             near = np.abs(rel_s) < self.cfg.strategy.target_horizon
             v_target = (
                 min(float(np.median(traffic.speed[sel][near])), v_max) if near.any() else None
@@ -359,7 +340,7 @@ class ApfPlanner:
             # The old lane's leader only while the ego's footprint is still in that lane
             # (a lane-end wall beside an ego that has crossed would hold it stopped).
             lanes = [change.target_lane]
-            if self._touches(np.array([ego.s]), np.array([ego.d]), change.from_lane)[0]:
+            if self.road.touches(np.array([ego.s]), np.array([ego.d]), change.from_lane)[0]:
                 lanes.append(change.from_lane)
             leaders = [self.leader(ego, traffic, lane) for lane in lanes]
             leaders = [ld for ld in leaders if ld is not None]
@@ -371,7 +352,7 @@ class ApfPlanner:
         )
 
     def _follow_speed(self, ego: EgoObservation, leader: Leader | None) -> SpeedPlan:
-        desired = self.road.desired(ego.s, self.lane, self.cfg.ego.desired_speed)
+        desired = self.road.speed.desired(ego.s, self.lane, self.cfg.ego.desired_speed)
         if leader is None:
             return self.car_following.cruise(ego.speed, ego.accel, desired)
         if self.predicted is None:
@@ -393,21 +374,12 @@ class ApfPlanner:
         target_id: str,
         info: PlanInfo,
     ) -> ReferenceTrajectory:
-        s = np.arange(ego.s - _BACK, ego.s + self.cfg.strategy.plan_length, _SPACING)
-        s = s[(s >= 0.0) & (s <= self.line.length)]
-        if s.size < 2:
-            s = np.array([max(ego.s - 1.0, 0.0), min(ego.s + 1.0, self.line.length)])
-        d = self.lane_centre(s, lane)
+        s = self.road.grid(ego.s, self.cfg.strategy.plan_length)
+        d = self.road.centre(s, lane)
         if path is not None:
             on_path = s <= path.s[-1]
             d = np.where(on_path, np.interp(s, path.s, path.d), d)
         v = speed_along(s, ego.s, ego.speed, speed, self.cfg.fallback.brake_decel)
         target_lane = lane if mode == "change" else -1
-        ref = ReferenceTrajectory.from_frenet(
-            self.line, s, d, v, mode, target_id, info, target_lane
-        )
-        road = self.road_limit if mode == "change" and is_wall(target_id) else self.road
-        limit = np.minimum(
-            anti_slip_speed(ref.curvature, self.cfg.vehicle.friction), road.cap(s, lane)
-        )
-        return dataclasses.replace(ref, speed=np.minimum(ref.speed, limit))
+        cap = self.road_limit if mode == "change" and is_wall(target_id) else None
+        return self.road.reference(s, d, v, lane, mode, target_id, info, target_lane, cap)

@@ -1,0 +1,98 @@
+"""What every planner shares: the road it plans on and the reference it hands on.
+
+``PlanningRoad`` answers the lane geometry queries (a lane's centre, whether it exists
+along a stretch, whether the ego's footprint reaches into it), holds the road's speed
+profile (``RoadSpeed``) and turns a Frenet plan into the ``ReferenceTrajectory`` the
+tracker reads: sampled on one grid (``reference_grid``) and with its speeds capped by
+eq 16 and the road's cap. The paper's planner (``strategy``), the standard method
+(``baseline``) and lane keeping (``lane_keep``) all plan through it; the descent loop
+they share (the first two) is ``gdm.descend``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from sumo_apf.config import GRAVITY, RoadParams, VehicleParams
+from sumo_apf.geometry.lanes import LaneLayout
+from sumo_apf.geometry.refline import ReferenceLine
+from sumo_apf.planning.road_speed import RoadSpeed
+from sumo_apf.reference import PlanInfo, ReferenceTrajectory
+
+BACK = 10.0  # [m] reference kept behind the ego so the tracker can interpolate around it
+SPACING = 1.0  # [m] reference sample spacing along s: finer than any lane feature that matters
+_LANE_SAMPLES = 20  # [-] points along a stretch at which a lane's existence is checked
+_MIN_CURVATURE = 1e-9  # [1/m] eq 16 on a straight line: no bound (no 1/0)
+
+
+def anti_slip_speed(curvature: np.ndarray, friction: float) -> np.ndarray:
+    """[m/s] eq 16: the highest speed whose lateral acceleration stays within mu g."""
+    return np.sqrt(friction * GRAVITY / np.maximum(np.abs(curvature), _MIN_CURVATURE))
+
+
+class PlanningRoad:
+    """The road as the planners ask about it (lanes along s, speed cap, reference)."""
+
+    def __init__(
+        self, line: ReferenceLine, layout: LaneLayout, params: RoadParams, vehicle: VehicleParams
+    ) -> None:
+        self.line = line
+        self.layout = layout
+        self.vehicle = vehicle
+        self.speed = RoadSpeed(line, layout, params, vehicle)
+
+    # -- lane geometry ------------------------------------------------------------------
+
+    def centre(self, s: np.ndarray | float, lane: int) -> np.ndarray:
+        """[m] centre offset of ``lane`` at s; where it does not exist, the nearest lane's."""
+        return self.layout.centre(np.atleast_1d(s), lane)
+
+    def exists(self, lane: int, s0: float, s1: float) -> bool:
+        """Whether ``lane`` is present all along [s0, s1] [m] (clipped to the line's end)."""
+        if lane < 0:
+            return False
+        s = np.linspace(s0, min(s1, self.line.length), _LANE_SAMPLES)
+        return bool(np.all(self.layout.has_lane(s, lane)))
+
+    def touches(self, s: np.ndarray, d: np.ndarray, lane: int) -> np.ndarray:
+        """Whether the ego's footprint centred at (s, d) [m] reaches into ``lane``."""
+        reach = 0.5 * (self.layout.width(s, lane) + self.vehicle.width)
+        return np.abs(d - self.centre(s, lane)) < reach
+
+    def lane_of(self, s: np.ndarray, d: np.ndarray) -> np.ndarray:
+        """[-] index of the lane holding each (s, d) [m] (clamped to the road's lanes)."""
+        return self.layout.lane_of(s, d)
+
+    # -- the reference ------------------------------------------------------------------
+
+    def grid(self, s_ego: float, ahead: float) -> np.ndarray:
+        """[m] the reference's samples: ``BACK`` behind the ego to ``ahead`` [m] in front,
+        on the line; two samples around the ego where less than that is left."""
+        s = np.arange(s_ego - BACK, s_ego + ahead, SPACING)
+        s = s[(s >= 0.0) & (s <= self.line.length)]
+        if s.size < 2:
+            s = np.array([max(s_ego - 1.0, 0.0), min(s_ego + 1.0, self.line.length)])
+        return s
+
+    def reference(
+        self,
+        s: np.ndarray,
+        d: np.ndarray,
+        v: np.ndarray | float,
+        lane: int,
+        mode: str = "keep",
+        target_id: str = "",
+        info: PlanInfo | None = None,
+        target_lane: int = -1,
+        cap: RoadSpeed | None = None,
+    ) -> ReferenceTrajectory:
+        """The Frenet plan (s [m], d [m], v [m/s]) on the road, its speeds capped by eq 16
+        on its own curvature and by ``cap`` (default: this road's profile) of ``lane``."""
+        ref = ReferenceTrajectory.from_frenet(
+            self.line, s, d, v, mode, target_id, info, target_lane
+        )
+        road = self.speed if cap is None else cap
+        limit = np.minimum(anti_slip_speed(ref.curvature, self.vehicle.friction), road.cap(s, lane))
+        return dataclasses.replace(ref, speed=np.minimum(ref.speed, limit))
