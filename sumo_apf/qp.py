@@ -117,6 +117,13 @@ class RowBlocks:
         """A in CSC (structural zeros of the blocks kept)."""
         return sp.vstack(self._blocks, format="csc")
 
+    def entry_positions(
+        self, pattern: sp.csc_matrix, name: str, rows: np.ndarray, cols: np.ndarray
+    ) -> np.ndarray:
+        """Positions in ``pattern.data`` of the entries (row ``rows[i]`` of block ``name``,
+        counted from the block's first row, column ``cols[i]``)."""
+        return entry_positions(pattern, self._slices[name].start + np.asarray(rows), cols)
+
     def data_positions(self, pattern: sp.csc_matrix, *names: str) -> np.ndarray:
         """Positions in ``pattern.data`` of every entry in the named blocks' rows."""
         hit = np.zeros(pattern.indices.shape, dtype=bool)
@@ -430,3 +437,16 @@ def csc_entries(pattern: sp.csc_matrix) -> tuple[np.ndarray, np.ndarray]:
     values from a dense matrix in the pattern's CSC order."""
     cols = np.repeat(np.arange(pattern.shape[1]), np.diff(pattern.indptr))
     return pattern.indices.copy(), cols
+
+
+def entry_positions(pattern: sp.csc_matrix, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+    """Positions in ``pattern.data`` of the entries (rows[i], cols[i]) (binary search,
+    vectorised); raises ValueError for an entry outside the pattern."""
+    n_rows = pattern.shape[0]
+    col_of = np.repeat(np.arange(pattern.shape[1]), np.diff(pattern.indptr))
+    keys = col_of.astype(np.int64) * n_rows + pattern.indices
+    want = np.asarray(cols, np.int64).ravel() * n_rows + np.asarray(rows, np.int64).ravel()
+    pos = np.searchsorted(keys, want)
+    if np.any(pos >= keys.size) or np.any(keys[np.minimum(pos, keys.size - 1)] != want):
+        raise ValueError("an entry is not in the sparsity pattern")
+    return pos

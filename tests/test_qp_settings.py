@@ -30,14 +30,15 @@ from sumo_apf.config import QpParams, SpeedPlanParams, default_config, with_over
 from sumo_apf.control import mpc
 from sumo_apf.control.mpc import LateralProblem
 from sumo_apf.errors import ConfigError
-from sumo_apf.planning import speed
+from sumo_apf.planning import speed_qp
+from sumo_apf.planning.car_following import CarFollowingMpc
 from sumo_apf.qp import DaqpQp, PersistentQp, RowBlocks, default_settings, make_qp
 
 DATA = Path(__file__).parent / "data"
 TUNED = {
     "LateralMpc": mpc.solver_settings,
-    "CarFollowingMpc": speed.solver_settings,
-    "LaneChangeSpeedPlanner": speed.solver_settings,
+    "CarFollowingMpc": speed_qp.solver_settings,
+    "LaneChangeSpeedPlanner": speed_qp.solver_settings,
 }
 TOLERANCE = 1e-6  # [-] on the relative objective and the MPC's minimiser
 SPEED_TOLERANCE = 1e-3  # [m/s] on the speed QPs' planned speeds
@@ -230,7 +231,7 @@ def test_qp_solver_is_validated():
 def test_speed_planners_agree_on_both_solvers(gap):
     cfg = default_config()
     plans = [
-        speed.CarFollowingMpc(cfg.speed, cfg.vehicle, cfg.apf, cfg.longitudinal, QpParams(s)).plan(
+        CarFollowingMpc(cfg.speed, cfg.vehicle, cfg.apf, cfg.longitudinal, QpParams(s)).plan(
             20.0, 0.0, gap, v_lead=15.0, v_desired=25.0
         )
         for s in ("daqp", "clarabel")

@@ -23,14 +23,13 @@ from sumo_apf.config import (
     SpeedPlanParams,
     VehicleParams,
 )
-from sumo_apf.planning.speed import (
+from sumo_apf.planning.car_following import (
     CarFollowingMpc,
-    LaneChangeSpeedPlanner,
-    OtherVehicles,
     car_following_matrices,
     leader_disturbance,
-    predict_constant_accel,
 )
+from sumo_apf.planning.lane_change_speed import LaneChangeSpeedPlanner, OtherVehicles
+from sumo_apf.planning.speed_qp import predict_constant_accel
 
 VEH = VehicleParams()
 APF = ApfParams()

@@ -281,11 +281,11 @@ def qp_floor(repeats: int = 5) -> dict[str, dict]:
     import scipy.sparse as sp
 
     from sumo_apf.control import mpc
-    from sumo_apf.planning import speed
+    from sumo_apf.planning import speed_qp
     from sumo_apf.qp import SOLVERS, make_qp
 
-    settings = {"LateralMpc": mpc.solver_settings, "CarFollowingMpc": speed.solver_settings,
-                "LaneChangeSpeedPlanner": speed.solver_settings}  # fmt: skip
+    settings = {"LateralMpc": mpc.solver_settings, "CarFollowingMpc": speed_qp.solver_settings,
+                "LaneChangeSpeedPlanner": speed_qp.solver_settings}  # fmt: skip
     out = {}
     for owner, make in settings.items():
         z = dict(np.load(ROOT / "tests" / "data" / f"qps_{owner}.npz"))  # in memory

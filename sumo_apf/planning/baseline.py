@@ -81,7 +81,15 @@ from sumo_apf.planning.gdm import (
     smoothing_settings,
 )
 from sumo_apf.planning.scaffold import PlanningRoad
-from sumo_apf.planning.speed import SpeedPlan, solver_settings, speed_along
+from sumo_apf.planning.speed_qp import (
+    Horizon,
+    SpeedPlan,
+    double_integrator,
+    double_integrator_rows,
+    failed_plan,
+    solver_settings,
+    speed_along,
+)
 from sumo_apf.qp import PersistentQp
 from sumo_apf.reference import PlanInfo, ReferenceTrajectory
 
@@ -91,9 +99,10 @@ from sumo_apf.reference import PlanInfo, ReferenceTrajectory
 class OptimalVelocityPlanner:
     """Eq 34 as a sparse QP on z = [s_1, v_1, ..., s_N, v_N | a_0 .. a_{N-1}].
 
-    Rows: 2N equalities x_{k+1} = A_d x_k + B_d a_k (x_0 = [0, v_0]), then
-    v_k <= cap_k, -v_k <= -v_min, a_k <= a_max, -a_k <= -a_min (N rows each).
-    P is constant: 2 rho_1 on s_N, 2 rho_2 dt on each v_k, 2 rho_3 dt on each a_k.
+    Rows: the lane-change QP's double integrator (``speed_qp.double_integrator_rows``:
+    the dynamics from x_0 = [0, v_0], then v_k <= cap_k, -v_k <= -v_min, a_k <= a_max,
+    -a_k <= -a_min). P is constant: 2 rho_1 on s_N, 2 rho_2 dt on each v_k, 2 rho_3 dt
+    on each a_k.
     """
 
     def __init__(self, params: BaselineParams) -> None:
@@ -104,58 +113,44 @@ class OptimalVelocityPlanner:
         self.n, self.dt = n, dt
         self.t = dt * np.arange(n + 1)
         self.a_max, self.a_min = float(params.max_accel), -float(params.max_decel)
-        nx = 2 * n
-        self._ia = nx
+        z = self._z = Horizon(n, n)
         p_x = np.tile([0.0, 2.0 * params.weight_speed * dt], n)
-        p_x[nx - 2] = 2.0 * params.weight_terminal  # s_N
+        p_x[z.first][-1] = 2.0 * params.weight_terminal  # s_N
         P = sp.diags(np.r_[p_x, np.full(n, 2.0 * params.weight_accel * dt)], format="csc")
-        A_d = np.array([[1.0, dt], [0.0, 1.0]])
-        B_d = np.array([[0.5 * dt * dt], [dt]])
-        eq = sp.hstack([sp.eye(nx) - sp.kron(sp.eye(n, k=-1), A_d), -sp.kron(sp.eye(n), B_d)])
-        sel_v = sp.hstack([sp.kron(sp.eye(n), [[0.0, 1.0]]), sp.csr_matrix((n, n))])
-        sel_a = sp.hstack([sp.csr_matrix((n, nx)), sp.eye(n)])
-        A = sp.vstack([eq, sel_v, -sel_v, sel_a, -sel_a], format="csc")
-        self._qp = PersistentQp(P, A, n_eq=nx, settings=solver_settings())
-        self._A_d = A_d
-        self._r_v = nx
-        b = np.zeros(self._qp.m)
-        b[nx + n : nx + 2 * n] = -float(params.min_speed)
-        b[nx + 2 * n : nx + 3 * n] = self.a_max
-        b[nx + 3 * n :] = -self.a_min
+        rows = self._rows = double_integrator_rows(z, dt)
+        self._qp = PersistentQp(P, rows.matrix(), n_eq=rows.n_eq, settings=solver_settings())
+        self._A_d, _ = double_integrator(dt)
+        b = np.zeros(rows.m)
+        b[rows["v_min"]] = -float(params.min_speed)
+        b[rows["a_max"]] = self.a_max
+        b[rows["a_min"]] = -self.a_min
         self._b = b
-        self._q = np.zeros(3 * n)
-        self._iv = 2 * np.arange(n) + 1
+        self._q = np.zeros(z.size)
 
     def plan(self, v0: float, s_f: float, v_max: float) -> SpeedPlan:
-        """Speed profile from v0 [m/s] towards a path end s_f [m] ahead, capped at v_max.
+        """Speed profile from v0 [m/s] towards a path end s_f [m] ahead, capped at v_max
+        [m/s].
 
         ``ok`` is False (status "NonFinite") for non-finite data or on a solver failure;
         never raises.
         """
         if not all(math.isfinite(float(x)) for x in (v0, s_f, v_max)):
-            return _failed(self.t, "NonFinite", 0.0)
-        p, n, dt = self.params, self.n, self.dt
+            return failed_plan(self.t, "NonFinite", 0.0)
+        p, dt, z, rows = self.params, self.dt, self._z, self._rows
         v0 = max(float(v0), 0.0)
         v_max = max(float(v_max), float(p.min_speed))
         q = self._q.copy()
-        q[2 * n - 2] = -2.0 * p.weight_terminal * float(s_f)
-        q[self._iv] = -2.0 * p.weight_speed * dt * v_max
+        q[z.first][-1] = -2.0 * p.weight_terminal * float(s_f)  # s_N
+        q[z.second] = -2.0 * p.weight_speed * dt * v_max
         b = self._b.copy()
-        b[:2] = self._A_d @ np.array([0.0, v0])
-        b[self._r_v : self._r_v + n] = np.maximum(v_max, v0 + self.a_min * self.t[1:])
+        b[rows["dynamics"]][:2] = self._A_d @ np.array([0.0, v0])  # x_1 = A_d x_0 + B_d a_0
+        b[rows["v_max"]] = np.maximum(v_max, v0 + self.a_min * self.t[1:])
         res = self._qp.solve(q, b)
         if not res.ok:
-            return _failed(self.t, res.status, res.solve_time)
+            return failed_plan(self.t, res.status, res.solve_time)
         x = res.x
-        s = np.r_[0.0, x[0 : self._ia : 2]]
-        v = np.r_[v0, x[1 : self._ia : 2]]
-        a = x[self._ia :].copy()
+        s, v, a = np.r_[0.0, x[z.first]], np.r_[v0, x[z.second]], x[z.inputs].copy()
         return SpeedPlan(self.t.copy(), s, v, a, res.status, res.solve_time, True)
-
-
-def _failed(t: np.ndarray, status: str, solve_time: float) -> SpeedPlan:
-    nan = np.full(t.size, np.nan)
-    return SpeedPlan(t.copy(), nan, nan.copy(), nan[1:].copy(), status, solve_time, False)
 
 
 # ============================================================================ path

@@ -145,7 +145,9 @@ def descend(
       obstacles, so it is trapped where the ego's footprint would touch one (also where
       a path is squeezed between two cars), and its S_f (eq 34) ends there.
 
-    Trapped (``Descent.trapped``): stopped in a grown box or on a zero force.
+    Trapped (``Descent.trapped``): stopped in a grown box or on a zero force. (One
+    function, over 60 lines with this docstring: the loop is the descent's hot path, in
+    plain floats, and reads best whole.)
     """
     if goal_s is None and not field.obstacles:
         raise ValueError("GDM needs a target obstacle: the aim point of eq 9 refers to it")
@@ -312,7 +314,7 @@ def difference(n: int, order: int, h: float = 1.0) -> sp.csr_matrix:
 def smoothing_settings() -> clarabel.DefaultSettings:
     """clarabel's settings of the smoothing QPs."""
     settings = default_settings()
-    # Refinement costs ~40% of the solve and changes the optimum by < 1e-6 relative here.
+    # No iterative refinement: dear, and it barely moves this optimum (README, Performance).
     settings.iterative_refinement_enable = False
     return settings
 

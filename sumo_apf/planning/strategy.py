@@ -31,17 +31,13 @@ from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import EgoObservation, Neighbours
 from sumo_apf.planning.apf import HazardField, Obstacle
+from sumo_apf.planning.car_following import CarFollowingMpc
 from sumo_apf.planning.gdm import GdmPath, plan_path
+from sumo_apf.planning.lane_change_speed import LaneChangeSpeedPlanner, OtherVehicles
 from sumo_apf.planning.road_hazards import change_length, is_wall
 from sumo_apf.planning.road_speed import RoadSpeed
 from sumo_apf.planning.scaffold import PlanningRoad
-from sumo_apf.planning.speed import (
-    CarFollowingMpc,
-    LaneChangeSpeedPlanner,
-    OtherVehicles,
-    SpeedPlan,
-    speed_along,
-)
+from sumo_apf.planning.speed_qp import SpeedPlan, speed_along
 from sumo_apf.prediction_obstacles import PredictedTraffic, meeting_time, predict
 from sumo_apf.reference import PlanInfo, ReferenceTrajectory
 
