@@ -192,6 +192,35 @@ def test_start_state_is_kept():
         assert path.d.max() <= 4.0 + 1e-6  # no overshoot of the target centre
 
 
+def moving_lanes(length=150.0, width=3.5):
+    """Two lanes, the reference line on the left one moving over to the right one by a
+    smoothstep over ``length`` (network.py's blend within an edge): in line coordinates
+    both lanes move left by a lane width."""
+    sections = []
+    for s in np.arange(0.0, length + 1.0, 1.0):
+        f = min(s / length, 1.0)
+        shift = width * f * f * (3.0 - 2.0 * f)
+        sections.append(LaneSection(float(s), (width, width), offsets=(shift - width, shift)))
+    return LaneLayout(sections)
+
+
+@pytest.mark.parametrize("start", [20.0, 40.0, 60.0])
+def test_change_into_a_lane_moving_against_the_line_does_not_overshoot(start):
+    """Off the lane end of the line's own lane (a turning lane ahead), into the lane the
+    line moves to: the path approaches that lane's centre from its side, never past it,
+    and is in it (within settle_tolerance) from the lane end on, where the route turns."""
+    layout = moving_lanes()
+    wall_s, v = 148.0, 13.7  # [m] the lane-end wall, [m/s] as on netgenerate's grid
+    wall = Obstacle(s=wall_s + 0.05, d=float(layout.centre(wall_s, 1)), length=0.1, width=3.5)
+    f = HazardField(P, layout, v, 0, (wall,))
+    path = plan_path(f, start, float(layout.centre(start, 1)), VEH, settle_by=wall_s)
+    assert path.ok
+    offset = path.d - f.target_centre(path.s)  # [m] from the target lane's centre
+    assert offset.min() > -P.settle_tolerance  # the target is to the right: not past it
+    after = path.s >= wall_s
+    assert np.abs(offset[after]).max() <= P.settle_tolerance + 1e-6
+
+
 def test_infeasible_emergency_is_flagged():
     """An obstacle 12 m ahead at 25 m/s cannot be cleared within mu g: not feasible."""
     f = HazardField(P, TWO, 25.0, 1, (obstacle(12.0),))

@@ -31,8 +31,11 @@
    - d = d0, d' = start_slope, d'' = 0 at the ego (it drives straight along the road);
    - d = d_end, d' = d'' = 0 at the end: a settling tail of settle_length in the target
      lane is appended to the raw path first;
-   - min(d_raw) <= d <= max(d_raw): no overshoot and no swerve the wrong way (within 3 l
-     of the ego widened by l |start_slope| on the side its heading points to);
+   - d - D_target within the raw path's range of d - D_target: no overshoot and no
+     swerve the wrong way (within 3 l of the ego widened by l |start_slope| on the side
+     its heading points to); min(d_raw) <= d <= max(d_raw) where the lanes are parallel
+     to the reference line, and no overshoot either where they move against it;
+   - past a lane end the route leaves (``settle_by``), within settle_tolerance of D_target;
    - |d''| <= share mu g / v^2: eq 16 with a margin (|kappa| <= |d''| on a straight road),
      and <= tan(max_steer) / wheelbase (matters only at a few m/s);
    - for every obstacle the raw path reaches, on the side the raw path passes it: the
@@ -165,11 +168,13 @@ def smooth(
     vehicle: VehicleParams,
     start_slope: float = 0.0,
     start_curvature: float = 0.0,
+    settle_by: float = math.inf,
 ) -> tuple[np.ndarray, np.ndarray, bool]:
     """(s, d, feasible): the constrained smoothing spline of the raw path (see module).
 
     The path starts at the ego's d with its slope dd/ds and second derivative d''
     (``start_curvature`` [1/m]), so a new plan continues the lateral motion under way.
+    From ``settle_by`` [m] on it is in the target lane (``settle_in_lane``).
     """
     p = field.params
     h = p.path_spacing
@@ -188,9 +193,11 @@ def smooth(
     ell = max(p.min_smoothing_length, v * p.smoothing_time)
     # The raw path's range; near the ego widened by where its own heading carries it.
     early = s - s0 <= 3.0 * ell
-    lo = np.full(n, min(raw.d.min(), d_end)) + np.where(early, min(start_slope, 0.0) * ell, 0)
-    hi = np.full(n, max(raw.d.max(), d_end)) + np.where(early, max(start_slope, 0.0) * ell, 0)
+    lo, hi = _raw_range(field, raw, s, d_end)
+    lo += np.where(early, min(start_slope, 0.0) * ell, 0)
+    hi += np.where(early, max(start_slope, 0.0) * ell, 0)
     keep_clear(s, raw, field.obstacles, vehicle, p, lo, hi)
+    settle_in_lane(s, field, settle_by, p.settle_tolerance, lo, hi)
     keep_on_road(s, field, vehicle, np.where(early, d0, np.nan), lo, hi)
     kappa = min(
         p.lateral_accel_share * vehicle.friction * GRAVITY / v**2,  # eq 16 with a margin
@@ -202,6 +209,19 @@ def smooth(
     if not ok:
         d = _smoothing_spline(y, h, ell, start, d_end)
     return s, d, ok
+
+
+def _raw_range(field: HazardField, raw: Descent, s: np.ndarray, d_end: float):
+    """(lo, hi) [m] on d(s): the raw path's range of offsets from the target lane's
+    centre, around that centre. Where the reference line moves over to another lane
+    within an edge, the lanes move against it: a range of d itself lets the smoothed
+    path overshoot the target lane by as much as the raw path's span of d (17 cm into a
+    90 deg turn right after a change into the turning lane). On a road whose lanes are
+    parallel to the line it is the range of d."""
+    centre = field.target_centre(s)
+    off = raw.d - field.target_centre(raw.s)
+    end = d_end - centre[-1]
+    return centre + min(off.min(), end), centre + max(off.max(), end)
 
 
 def keep_clear(s, raw: Descent, obstacles, vehicle: VehicleParams, p: ApfParams,
@@ -221,6 +241,19 @@ def keep_clear(s, raw: Descent, obstacles, vehicle: VehicleParams, p: ApfParams,
             lo[near] = np.maximum(lo[near], o.d + gap)
         else:
             hi[near] = np.minimum(hi[near], o.d - gap)
+
+
+def settle_in_lane(s, field: HazardField, settle_by: float, tolerance: float,
+                   lo: np.ndarray, hi: np.ndarray) -> None:  # fmt: skip
+    """Tighten ``lo``/``hi`` in place so that from ``settle_by`` [m] on the path is within
+    ``tolerance`` [m] of the target lane's centre. A change out of a lane the route
+    leaves (the lane ends, or the route turns off from another lane) must be complete
+    where the lane stops serving: the paper's aim point lies 0.5 S_s past its target
+    obstacle, and a path settling there settles inside the junction, in the turn."""
+    at = s >= settle_by
+    centre = field.target_centre(s[at])
+    lo[at] = np.maximum(lo[at], centre - tolerance)
+    hi[at] = np.minimum(hi[at], centre + tolerance)
 
 
 def keep_on_road(s, field: HazardField, vehicle: VehicleParams, start: np.ndarray,
@@ -246,16 +279,18 @@ def plan_path(
     vehicle: VehicleParams | None = None,
     start_slope: float = 0.0,
     start_curvature: float = 0.0,
+    settle_by: float = math.inf,
 ) -> GdmPath:
     """GDM lane-change path from the ego at (s0, d0) [m], heading slope dd/ds = start_slope
-    and d'' = start_curvature [1/m] (both of the ego's motion now).
+    and d'' = start_curvature [1/m] (both of the ego's motion now); in the target lane
+    from ``settle_by`` [m] on (a lane end).
 
     ``vehicle`` gives the ego's footprint (clearance) and friction (curvature bound);
     pass the run's ``cfg.vehicle`` (the default is ``VehicleParams()``).
     """
     vehicle = VehicleParams() if vehicle is None else vehicle
     raw = descend(field, s0, d0)
-    s, d, ok = smooth(field, raw, vehicle, start_slope, start_curvature)
+    s, d, ok = smooth(field, raw, vehicle, start_slope, start_curvature, settle_by)
     return GdmPath(s, d, raw.converged, raw.steps, ok, raw.s, raw.d)
 
 

@@ -41,6 +41,11 @@ def is_signal(vehicle_id: str) -> bool:
     return vehicle_id.startswith(SIGNAL_PREFIX)
 
 
+def is_lane_end(vehicle_id: str) -> bool:
+    """The wall where the route stops being able to use a lane."""
+    return vehicle_id.startswith(WALL_PREFIX)
+
+
 def change_length(speed: float, params: RoadParams) -> float:
     """[m] road a lane change needs at ``speed`` [m/s] (at least a car's length scale)."""
     return max(speed, 5.0) * params.lane_change_time

@@ -21,6 +21,7 @@ QPs predict the others with the mode's accelerations (``prediction_obstacles``).
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 from dataclasses import dataclass
 
@@ -33,7 +34,7 @@ from sumo_apf.perception import EgoObservation, Neighbours
 from sumo_apf.planning.apf import HazardField, Obstacle
 from sumo_apf.planning.gdm import GdmPath, plan_path
 from sumo_apf.planning.lane_keep import anti_slip_speed
-from sumo_apf.planning.road_hazards import change_length, is_wall
+from sumo_apf.planning.road_hazards import change_length, is_lane_end, is_wall
 from sumo_apf.planning.road_speed import RoadSpeed
 from sumo_apf.planning.speed import (
     CarFollowingMpc,
@@ -266,7 +267,9 @@ class ApfPlanner:
         slope = float(np.tan(ego.yaw - self.line.heading(ego.s)))
         # d'' of the ego's motion: its path curvature less the road's (small angles)
         bend = ego.yaw_rate / max(ego.speed, 1.0) - float(self.line.curvature(ego.s))
-        path = plan_path(field, ego.s, ego.d, self.cfg.vehicle, slope, bend)
+        # a lane end: the change is complete where the wall stands (the route leaves the lane)
+        settle_by = obstacle.s - 0.5 * obstacle.length if is_lane_end(leader.id) else math.inf
+        path = plan_path(field, ego.s, ego.d, self.cfg.vehicle, slope, bend, settle_by)
         return path if path.ok else None
 
     def _to_position(self, ego, traffic, leader: Leader) -> tuple[float, float, float]:
