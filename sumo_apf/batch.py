@@ -55,7 +55,11 @@ METRICS = (
     "collisions", "sumo_collisions", "min_ttc_s", "tet_s", "tit_s2", "min_ttc_2d_s",
     "min_thw_s", "max_drac_mps2", "mean_speed_mps", "distance_m", "lane_changes",
     "simulated_duration_s", "teleports", "solver_failures", "planner_fallbacks",
-    "peak_lat_accel_mps2", "rms_tracking_error_m",
+    "peak_lat_accel_mps2", "rms_tracking_error_m", "emergency_brakings",
+    "red_lights_passed", "perception_rms_position_error_m", "perception_rms_speed_error_mps",
+    "perception_missed_detections", "controlled_vehicles", "vehicles_failed",
+    "network_mean_speed_mps", "network_time_loss_per_km_s", "network_throughput_vph",
+    "sumo_ssm_min_ttc_s", "sumo_ssm_conflicts", "sumo_ssm_short_ttc_conflicts",
 )  # fmt: skip
 STATUSES = ("complete", "failed", "timeout")
 RUNS_FILE = "runs.parquet"
@@ -142,7 +146,8 @@ def _execute(spec: RunSpec, folder: Path) -> tuple[str, str, dict | None]:
         own_speed = base.suffix != ".toml" and "ego.desired_speed" not in spec.overrides
         request = RunRequest(sumocfg=sumocfg, out_dir=folder, ego_id=spec.ego_id,
                              end=spec.end, seed=spec.seed, planner=spec.planner, config=cfg,
-                             scripted=scripted, desired_speed_from_sumo=own_speed)  # fmt: skip
+                             scripted=scripted, desired_speed_from_sumo=own_speed,
+                             penetration=spec.penetration, ssm=spec.ssm)  # fmt: skip
         with _StderrTo(folder / "sumo.log"):
             summary = run(request)
     except Exception as exc:  # noqa: BLE001 - every failure is recorded, the batch goes on

@@ -120,9 +120,13 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
     # SUMO writes its trip and SSM files when the simulation closes
     hours = summary["simulated_duration_s"] / 3600.0
     controlled = {c.vid: c.vehicle.path_length() for c in fleet.vehicles}
-    summary["network"] = read_tripinfo(request.out_dir / TRIPINFO_FILE, controlled, hours)
+    network = read_tripinfo(request.out_dir / TRIPINFO_FILE, controlled, hours)
+    summary["network"] = network
+    for key in ("mean_speed_mps", "time_loss_per_km_s", "throughput_vph"):
+        summary[f"network_{key}"] = network["all"][key]  # flat, for a batch's table
     if request.ssm:
-        summary.update(read_ssm(request.out_dir / SSM_FILE, cfg.metrics.ssm_ttc))
+        summary.update(read_ssm(request.out_dir / SSM_FILE, cfg.metrics.ssm_ttc,
+                                cfg.metrics.ttc_threshold))  # fmt: skip
     write_json(request.out_dir / "summary.json", metrics.json_safe(summary))
     return summary
 

@@ -158,9 +158,32 @@ def batch_table(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
             "mean_kmh": 3.6 * float(ok["mean_speed_mps"].mean()) if n else np.nan,
             "lane_changes_per_km": float(ok["lane_changes"].sum()) / km if km > 0 else np.nan,
         })  # fmt: skip
+        if "penetration" in table.columns:
+            row.update(network_figures(ok))
         out.append(row)
     result = pd.DataFrame(out)
     return result.set_index(by) if by else result
+
+
+def network_figures(ok: pd.DataFrame) -> dict:
+    """A penetration study's whole-network figures of the complete runs ``ok``: SUMO's
+    collisions among any vehicles (a run with one counts, Wilson 95 %), SUMO's SSM
+    minimum TTC over every vehicle (quantiles over runs; NaN when the study ran without
+    ``ssm``), its conflicts below 1.5 s per run, and the space-mean speed of all trips."""
+    n = len(ok)
+    hit = int((pd.to_numeric(ok["sumo_collisions"]) > 0).sum()) if n else 0
+    lo, hi = wilson(hit, n)
+    ssm = pd.to_numeric(ok.get("sumo_ssm_min_ttc_s", pd.Series(dtype=float))).to_numpy(float)
+    ssm = ssm[np.isfinite(ssm)]
+    q = np.quantile(ssm, [0.05, 0.5]) if ssm.size else [np.nan, np.nan]
+    short = pd.to_numeric(ok.get("sumo_ssm_short_ttc_conflicts", pd.Series(dtype=float)))
+    return {
+        "net_collision_rate": hit / n if n else np.nan, "net_collision_lo": lo,
+        "net_collision_hi": hi, "ssm_min_ttc_q05": q[0], "ssm_min_ttc_q50": q[1],
+        "ssm_ttc_below_1.5s_per_run": float(short.mean()) if len(short) else np.nan,
+        "net_kmh": 3.6 * float(pd.to_numeric(ok["network_mean_speed_mps"]).mean())
+        if n else np.nan,
+    }  # fmt: skip
 
 
 def paired_comparison(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
@@ -260,4 +283,36 @@ def plot_batch(table: pd.DataFrame, by: list[str], out_dir: Path) -> list[Path]:
         paths.append(out_dir / "collision_rate_vs_demand.png")
         fig.savefig(paths[-1], dpi=120)
         plt.close(fig)
+    if "penetration" in table.columns:
+        paths.append(_plot_penetration(table, by, out_dir, plt))
     return paths
+
+
+def _plot_penetration(table: pd.DataFrame, by: list[str], out_dir: Path, plt) -> Path:
+    """Network collision rate, SSM minimum TTC and mean speed against the penetration."""
+    series = [c for c in by if c != "penetration"]
+    agg = batch_table(table, [*series, "penetration"]).reset_index()
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8))
+    for name, g in agg.groupby(series) if series else [("all", agg)]:
+        label = ", ".join(map(str, name)) if isinstance(name, tuple) else str(name)
+        x = 100 * g["penetration"].to_numpy()
+        r = g["net_collision_rate"].to_numpy()
+        err = [r - g["net_collision_lo"].to_numpy(), g["net_collision_hi"].to_numpy() - r]
+        axes[0].errorbar(x, r, yerr=err, marker="o", capsize=3, label=label)
+        line = axes[1].plot(x, g["ssm_min_ttc_q50"], marker="o", label=f"{label} median")
+        axes[1].plot(x, g["ssm_min_ttc_q05"], marker="v", ls="--", color=line[0].get_color(),
+                     label=f"{label} 5 %")  # fmt: skip
+        axes[2].plot(x, g["net_kmh"], marker="o", label=label)
+    titles = ("runs with a collision (95 % Wilson)", "SSM minimum TTC over the network [s]",
+              "network mean speed [km/h]")  # fmt: skip
+    for ax, title in zip(axes, titles, strict=True):
+        ax.set_xlabel("share driven by the stack [%]")
+        ax.set_title(title, fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0].set_ylim(-0.02, 1.02)
+    fig.tight_layout()
+    path = out_dir / "penetration.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path

@@ -25,6 +25,7 @@ import hashlib
 import itertools
 import json
 import math
+import os
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,8 +36,9 @@ from sumo_apf.errors import ConfigError, InputError
 from sumo_apf.scenario import PLANNER_NAMES, load_scenario, read_toml
 from sumo_apf.sumo.session import read_sumocfg, sumo_version
 
-STUDY_KEYS = ("name", "base", "end", "ego", "description")
-SWEEP_FIXED = ("seed", "scale", "planner")  # the sweep keys that are not configuration paths
+STUDY_KEYS = ("name", "base", "end", "ego", "ssm", "description")
+# the sweep keys that are not configuration paths
+SWEEP_FIXED = ("seed", "scale", "planner", "penetration")
 
 
 @dataclass(frozen=True)
@@ -51,15 +53,20 @@ class RunSpec:
     planner: str
     ego_id: str
     overrides: dict[str, Any] = field(default_factory=dict)  # dotted path -> value
+    # the share of SUMO's road vehicles the stack drives (None: the one ego ``ego_id``)
+    penetration: float | None = None
+    ssm: bool = False  # SUMO's SSM device (on every vehicle when a share is driven)
 
     def sweep_values(self) -> dict[str, Any]:
-        return {"seed": self.seed, "scale": self.scale, "planner": self.planner,
+        share = {} if self.penetration is None else {"penetration": self.penetration}
+        return {"seed": self.seed, "scale": self.scale, "planner": self.planner, **share,
                 **self.overrides}  # fmt: skip
 
     def to_dict(self) -> dict[str, Any]:
         return {"run_id": self.run_id, "base": self.base, "end": self.end, "seed": self.seed,
                 "scale": self.scale, "planner": self.planner, "ego_id": self.ego_id,
-                "overrides": dict(self.overrides)}  # fmt: skip
+                "overrides": dict(self.overrides), "penetration": self.penetration,
+                "ssm": self.ssm}  # fmt: skip
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> RunSpec:
@@ -145,15 +152,34 @@ def input_hash(base: Path) -> str:
 
 
 def run_id(base_hash: str, end: float | None, seed: int, scale: float, planner: str,
-           cfg: SimConfig, ego_id: str = "ego", version: str | None = None) -> str:  # fmt: skip
-    """First 12 hex digits of the SHA-256 of the run's canonical JSON."""
+           cfg: SimConfig, ego_id: str = "ego", version: str | None = None,
+           penetration: float | None = None, ssm: bool = False) -> str:  # fmt: skip
+    """First 12 hex digits of the SHA-256 of the run's canonical JSON (a penetration and
+    SSM enter it only when set, so the ids of one-ego studies stay what they were)."""
     payload = {
         "base_sha256": base_hash, "end": end, "seed": seed, "scale": float(scale),
         "planner": planner, "ego_id": ego_id, "config": cfg.to_dict(),
         "sumo_version": version if version is not None else sumo_version(),
     }  # fmt: skip
+    if penetration is not None:
+        payload["penetration"] = float(penetration)
+    if ssm:
+        payload["ssm"] = True
     text = json.dumps(payload, sort_keys=True, separators=(",", ":"), allow_nan=False)
     return hashlib.sha256(text.encode()).hexdigest()[:12]
+
+
+def _expand_sumo_home(base: str) -> str:
+    """``${SUMO_HOME}`` in study.base: SUMO's own scenarios (tools/game/...), from the
+    environment's SUMO_HOME or else the installed eclipse-sumo wheel."""
+    if "SUMO_HOME" not in base:
+        return base
+    home = os.environ.get("SUMO_HOME")
+    if not home:
+        import sumo
+
+        home = sumo.SUMO_HOME
+    return base.replace("${SUMO_HOME}", home).replace("$SUMO_HOME", home)
 
 
 def load_study(path: Path) -> Study:
@@ -179,7 +205,10 @@ def load_study(path: Path) -> Study:
     ego_id = st.get("ego", "ego")
     if not isinstance(ego_id, str) or not ego_id:
         raise _err(path, f"study.ego = {ego_id!r}: expected a vehicle id")
-    base = (path.parent / st["base"]).resolve()
+    ssm = st.get("ssm", False)
+    if not isinstance(ssm, bool):
+        raise _err(path, f"study.ssm = {ssm!r}: expected true or false")
+    base = (path.parent / _expand_sumo_home(st["base"])).resolve()
     if not base.is_file():
         raise _err(path, f"study.base '{st['base']}' does not exist ({base})")
     try:
@@ -214,6 +243,14 @@ def load_study(path: Path) -> Study:
                     raise _err(path, f"sweep.planner value {v!r}: expected one of "
                                      f"{', '.join(PLANNER_NAMES)}")  # fmt: skip
             sweep[key] = values
+        elif key == "penetration":
+            values = _as_list(path, key, value)
+            for v in values:
+                if not 0.0 <= _number(path, "sweep.penetration value", v) <= 1.0:
+                    raise _err(path, f"sweep.penetration value {v!r}: expected a share in [0, 1]")
+            sweep[key] = [float(v) for v in values]
+        elif key in SWEEP_FIXED:
+            raise _err(path, f"sweep.{key}: not sweepable")
         elif "." in key:
             values = _as_list(path, key, value)
             for v in values:  # each value alone must be a valid override
@@ -226,7 +263,7 @@ def load_study(path: Path) -> Study:
         else:
             raise _err(
                 path,
-                f"unknown sweep key '{key}' (known: seed, scale, planner, or a "
+                f"unknown sweep key '{key}' (known: seed, scale, planner, penetration, or a "
                 'configuration value by dotted path such as "apf.step_length")',
             )
     sweep.setdefault("seed", [defaults["seed"]])
@@ -245,13 +282,14 @@ def load_study(path: Path) -> Study:
             cfg = with_overrides(base_cfg, overrides) if overrides else base_cfg
         except ConfigError as exc:  # a combination of individually valid values
             raise _err(path, f"sweep combination {overrides}: {exc}") from exc
+        share = values.get("penetration")
         rid = run_id(base_hash, end, values["seed"], values["scale"], values["planner"], cfg,
-                     ego_id, version)  # fmt: skip
+                     ego_id, version, share, ssm)  # fmt: skip
         if rid in seen:
             continue
         seen.add(rid)
         runs.append(RunSpec(rid, str(base), end, values["seed"], values["scale"],
-                            values["planner"], ego_id, overrides))  # fmt: skip
+                            values["planner"], ego_id, overrides, share, ssm))  # fmt: skip
     return Study(path.resolve(), name, base, end, ego_id, sweep, tuple(runs))
 
 

@@ -49,11 +49,15 @@ def _minmax(root: ET.Element, tag: str, pick) -> float:
     return pick(values) if values else math.nan
 
 
-def read_ssm(path: Path, ttc_threshold: float | None = None) -> dict[str, float]:
+def read_ssm(path: Path, ttc_threshold: float | None = None,
+             short_ttc: float = 1.5) -> dict[str, float]:  # fmt: skip
     """SUMO's extremes over every conflict in its output, under sumo_ssm_* keys (NaN:
-    none). The keys are there even when SUMO wrote no file (no conflict at all)."""
+    none), and the number of conflicts whose minimum TTC fell below ``short_ttc`` [s].
+    The keys are there even when SUMO wrote no file (no conflict at all)."""
     out: dict[str, float] = {
         "sumo_ssm_conflicts": 0,
+        "sumo_ssm_short_ttc_conflicts": 0,
+        "sumo_ssm_short_ttc_s": float(short_ttc),
         "sumo_ssm_min_ttc_s": math.nan,
         "sumo_ssm_max_drac_mps2": math.nan,
         "sumo_ssm_min_pet_s": math.nan,
@@ -65,6 +69,9 @@ def read_ssm(path: Path, ttc_threshold: float | None = None) -> dict[str, float]
     root = ET.parse(path).getroot()
     out.update({
         "sumo_ssm_conflicts": len(root.findall("conflict")),
+        "sumo_ssm_short_ttc_conflicts": sum(
+            _minmax(c, "minTTC", min) < short_ttc for c in root.iter("conflict")
+        ),
         "sumo_ssm_min_ttc_s": _minmax(root, "minTTC", min),
         "sumo_ssm_max_drac_mps2": _minmax(root, "maxDRAC", max),
         "sumo_ssm_min_pet_s": _minmax(root, "PET", min),
