@@ -299,6 +299,7 @@ def _batch_stats(args: argparse.Namespace) -> int:
         NO_CONFLICT_NOTE,
         batch_table,
         paired_comparison,
+        paired_penetration,
         plot_batch,
         read_batch,
         sweep_columns,
@@ -312,17 +313,21 @@ def _batch_stats(args: argparse.Namespace) -> int:
         by = [c for c in ("planner", "scale") if c in sweep_columns(table)]
     groups = batch_table(table, by)
     paired = paired_comparison(table, by)
+    shares = paired_penetration(table)
     if args.csv:
         print(groups.to_csv(), end="")
-        if len(paired):
-            print()
-            print(paired.to_csv(), end="")
+        for extra in (paired, shares):
+            if len(extra):
+                print()
+                print(extra.to_csv(), end="")
     elif args.json:
         print(json.dumps({
             "by": by, "note": NO_CONFLICT_NOTE,
             "groups": json.loads(groups.reset_index().to_json(orient="records")),
             "paired": json.loads(paired.reset_index().to_json(orient="records"))
             if len(paired) else [],
+            "paired_penetration": json.loads(shares.reset_index().to_json(orient="records"))
+            if len(shares) else [],
         }, indent=2))  # fmt: skip
     else:
         fmt = lambda v: f"{v:.3g}"  # noqa: E731
@@ -331,6 +336,10 @@ def _batch_stats(args: argparse.Namespace) -> int:
             print()
             print("paired (same seeds and demand), difference to the first planner:")
             print(paired.to_string(float_format=fmt, na_rep="-"))
+        if len(shares):
+            print()
+            print("paired (same seeds), the network against the lowest penetration:")
+            print(shares.to_string(float_format=fmt, na_rep="-"))
         print()
         print(f"note: {NO_CONFLICT_NOTE}")
     if args.plot:

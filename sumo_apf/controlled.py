@@ -22,7 +22,9 @@ from dataclasses import dataclass, field
 from types import ModuleType
 
 import numpy as np
+import pandas as pd
 
+from sumo_apf import metrics
 from sumo_apf.config import SimConfig, periods_in_plant_steps
 from sumo_apf.control.longitudinal import PreviewPi
 from sumo_apf.drivers import FrenetTrack, PlannedEgo, SumoEgo
@@ -141,6 +143,26 @@ class CollisionTracker:
             if vid not in self.active:
                 self.events.append({"t": t, "other": vid, **info})
         self.active = set(touching)
+
+
+@dataclass
+class VehicleResult:
+    """What a released vehicle leaves behind: its figures and logs (the planner, tracker
+    and plant are gone with it)."""
+
+    vid: str
+    cfg: SimConfig  # its own: sized like its SUMO vehicle, its own desired speed
+    info: dict
+    figures: dict  # ControlledVehicle.figures() and the log-based metrics
+    trajectory: pd.DataFrame | None  # with the per-tick metrics and an ``id`` column
+    traffic: pd.DataFrame | None  # with an ``ego_id`` column; None once written out
+    stage: dict  # [s] wall-clock sums of the loop's stages, and of the ego's own
+    ego_timing: dict
+    ticks: int  # SUMO steps observed
+    rows: int  # controller ticks logged
+    mpc_solve: float  # [s]
+    duration: float  # [s] first to last logged tick
+    path_length: float  # [m] driven by its centre of gravity
 
 
 class ControlledVehicle:
@@ -315,11 +337,6 @@ class ControlledVehicle:
             return
         self.bridge.give_back()
 
-    def path_length(self) -> float:
-        """[m] length of the path its centre of gravity drove while controlled."""
-        x, y = self.trajectory.column("x"), self.trajectory.column("y")
-        return float(np.hypot(np.diff(x), np.diff(y)).sum())
-
     def _log_traffic(self, t: float) -> None:
         traffic = self.traffic
         if len(traffic):
@@ -328,6 +345,26 @@ class ControlledVehicle:
                 yaw=traffic.yaw, speed=traffic.speed, accel=traffic.accel, s=traffic.s,
                 d=traffic.d, lane=traffic.lane, length=traffic.length, width=traffic.width,
             )  # fmt: skip
+
+    def finish(self) -> VehicleResult:
+        """The figures and logs of a released vehicle (its log-based metrics computed)."""
+        traj, traffic = self.trajectory.frame(), self.traffic_log.frame()
+        measured, per_tick = metrics.compute(traj, traffic, self.cfg.vehicle, self.cfg.metrics)
+        traj = pd.concat([traj, per_tick], axis=1)
+        traj.insert(0, "id", pd.Categorical([self.vid] * len(traj)))
+        traffic.insert(0, "ego_id", pd.Categorical([self.vid] * len(traffic)))
+        figures = self.figures()
+        merge_measured(figures, measured)
+        t = self.trajectory.column("t")
+        x, y = self.trajectory.column("x"), self.trajectory.column("y")
+        solve = self.trajectory.column("mpc_solve_time")
+        return VehicleResult(
+            self.vid, self.cfg, self.info, figures, traj, traffic, dict(self.stage),
+            dict(self.ego.timing), self.ticks, len(self.trajectory),
+            float(np.nansum(solve)) if len(solve) else 0.0,
+            float(t[-1] - t[0]) if len(t) > 1 else 0.0,
+            float(np.hypot(np.diff(x), np.diff(y)).sum()),
+        )  # fmt: skip
 
     def figures(self) -> dict:
         """What the controlled vehicle did, apart from the log-based metrics."""
@@ -352,6 +389,18 @@ class ControlledVehicle:
         if self.outcome.event is not None:
             out["failure"] = self.outcome.figures()
         return out
+
+
+def merge_measured(into: dict, measured: dict) -> None:
+    """The log-based figures; the live footprint check (every SUMO step, with fault) and
+    the planner's completed changes stay authoritative, the log-based ones get own names."""
+    measured = dict(measured)
+    measured["logged_collisions"] = measured.pop("collisions")
+    measured["logged_collision_events"] = measured.pop("collision_events")
+    measured["lane_index_changes"] = measured.pop("lane_changes")
+    into.update(measured)
+    if into.get("lane_changes") is None:  # planners without a change flag: the lane index's
+        into["lane_changes"] = measured["lane_index_changes"]
 
 
 def _own_speed(cfg: SimConfig, own: tuple[float, float]) -> SimConfig:

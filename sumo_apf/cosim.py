@@ -20,15 +20,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 from sumo_apf import __version__, metrics
 from sumo_apf.config import SimConfig, default_config, periods_in_plant_steps
 from sumo_apf.controlled import PLANNERS, TRAFFIC_COLUMNS, TRAJECTORY_COLUMNS
 from sumo_apf.errors import InputError, SimulationError
-from sumo_apf.fleet import Controlled, Fleet, Selection, vehicle_frames
+from sumo_apf.fleet import Controlled, Fleet, Selection
 from sumo_apf.outcome import FAILURE_ENDINGS
-from sumo_apf.recorder import write_json, write_parquet
+from sumo_apf.recorder import write_json
 from sumo_apf.scenario import ObstacleSpec, SpeedScripts
 from sumo_apf.sumo.network import read_net
 from sumo_apf.sumo.session import SumoSession, read_sumocfg, sumo_version
@@ -102,7 +101,8 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
     with SumoSession(sumo_cfg, request.seed, request.gui, options) as session:
         api = session.api
         fleet = Fleet(api, net, select, cfg, request.planner, request.seed,
-                      str(request.sumocfg), request.desired_speed_from_sumo)  # fmt: skip
+                      str(request.sumocfg), request.desired_speed_from_sumo,
+                      request.out_dir)  # fmt: skip
         if select.named:
             _await_first(api, fleet, request, sumo_cfg, end, scripts)
         fleet.observe()  # the take-over of a named vehicle is refused here, nothing written
@@ -114,12 +114,10 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
             ended_by = "interrupted"
             raise
         finally:
-            fleet.release_all(ended_by)
-            summary = fleet_summary(fleet, status, ended_by, request)
-            write_run(request.out_dir, fleet, summary)
+            summary = fleet.close(ended_by, status, request)
     # SUMO writes its trip and SSM files when the simulation closes
     hours = summary["simulated_duration_s"] / 3600.0
-    controlled = {c.vid: c.vehicle.path_length() for c in fleet.vehicles}
+    controlled = {r.vid: r.path_length for r in fleet.results}
     network = read_tripinfo(request.out_dir / TRIPINFO_FILE, controlled, hours)
     summary["network"] = network
     for key in ("mean_speed_mps", "time_loss_per_km_s", "throughput_vph"):
@@ -256,75 +254,20 @@ def _fleet_timing(fleet: Fleet) -> dict:
     vehicles were driven, summed over vehicles)."""
     stages: dict[str, float] = {"sumo_step": fleet.sumo_step_time, "perceived": 0.0}
     ego_stage: dict[str, float] = {}
-    ticks = rows = 0
-    solve = 0.0
-    for c in fleet.vehicles:
-        v = c.vehicle
-        for k, x in v.stage.items():
+    for r in fleet.results:
+        for k, x in r.stage.items():
             stages[k] = stages.get(k, 0.0) + x
-        for k, x in v.ego.timing.items():
+        for k, x in r.ego_timing.items():
             ego_stage[k] = ego_stage.get(k, 0.0) + x
-        ticks += v.ticks
-        rows += len(v.trajectory)
-        col = v.trajectory.column("mpc_solve_time")
-        solve += float(np.nansum(col)) if len(col) else 0.0
     stages.setdefault("logging", 0.0)
-    return _timing(stages, ego_stage, ticks, rows, solve)
-
-
-def write_run(out_dir: Path, fleet: Fleet, summary: dict) -> None:
-    """Metrics into the summary and per-tick columns; then the files, summary last."""
-    trajs, traffics = [], []
-    single = _single(fleet)
-    for c in fleet.vehicles:
-        traj, traffic, measured = vehicle_frames(c)
-        trajs.append(traj)
-        traffics.append(traffic)
-        _merge_measured(summary if single else _entry(summary, c.vid), measured)
-    if not single:
-        summary.update(_totals(summary["vehicles"]))
-    write_parquet(out_dir / "trajectory.parquet", _concat(trajs, _empty_trajectory()))
-    write_parquet(out_dir / "traffic.parquet", _concat(traffics, _empty_traffic()))
-    write_json(out_dir / "summary.json", metrics.json_safe(summary))
+    results = fleet.results
+    return _timing(stages, ego_stage, sum(r.ticks for r in results),
+                   sum(r.rows for r in results), sum(r.mpc_solve for r in results))  # fmt: skip
 
 
 def _single(fleet: Fleet) -> bool:
     """One named vehicle, driven: the one-ego summary."""
-    return _one_named(fleet) and len(fleet.vehicles) == 1
-
-
-def _entry(summary: dict, vid: str) -> dict:
-    return next(e for e in summary["vehicles"] if e["id"] == vid)
-
-
-def _merge_measured(into: dict, measured: dict) -> None:
-    """The log-based figures; the live footprint check (every SUMO step, with fault) and
-    the planner's completed changes stay authoritative, the log-based ones get own names."""
-    measured = dict(measured)
-    measured["logged_collisions"] = measured.pop("collisions")
-    measured["logged_collision_events"] = measured.pop("collision_events")
-    measured["lane_index_changes"] = measured.pop("lane_changes")
-    into.update(measured)
-    if into.get("lane_changes") is None:  # planners without a change flag: the lane index's
-        into["lane_changes"] = measured["lane_index_changes"]
-
-
-def _concat(frames: list[pd.DataFrame], empty: pd.DataFrame) -> pd.DataFrame:
-    frames = [f for f in frames if len(f)]
-    return pd.concat(frames, ignore_index=True) if frames else empty
-
-
-def _empty_trajectory() -> pd.DataFrame:
-    cols = {"id": object, **TRAJECTORY_COLUMNS}
-    frame = pd.DataFrame({c: pd.Series(dtype=dt) for c, dt in cols.items()})
-    for c in metrics.PER_TICK_COLUMNS:
-        frame[c] = pd.Series(dtype=float)
-    return frame
-
-
-def _empty_traffic() -> pd.DataFrame:
-    cols = {"ego_id": object, **TRAFFIC_COLUMNS}
-    return pd.DataFrame({c: pd.Series(dtype=dt) for c, dt in cols.items()})
+    return _one_named(fleet) and len(fleet.finished) == 1
 
 
 _SUMMED = ("tet_s", "tit_s2", "distance_m", "lane_changes", "solver_failures",
@@ -365,7 +308,7 @@ def _num(value, default: float) -> float:
 
 def fleet_summary(fleet: Fleet, status: str, ended_by: str,
                   request: RunRequest | None = None) -> dict:  # fmt: skip
-    """What the run was and how it ended; ``write_run`` adds the measured figures. One
+    """What the run was and how it ended, from the released vehicles' results. One
     controlled vehicle: its figures at the top level (the one-ego summary); several: per
     vehicle under ``vehicles`` and the run's totals at the top."""
     wall = time.perf_counter() - fleet.wall_start
@@ -386,26 +329,24 @@ def fleet_summary(fleet: Fleet, status: str, ended_by: str,
 
 
 def _one_ego_summary(fleet: Fleet, head: dict, ended_by: str, wall: float) -> dict:
-    c = fleet.vehicles[0]
-    v = c.vehicle
-    duration = _duration(v)
+    r = fleet.results[0]
     return {
-        **head, "ego_id": c.vid, **v.info,
-        "simulated_duration_s": duration,
+        **head, "ego_id": r.vid, **r.info,
+        "simulated_duration_s": r.duration,
         "route_completed": ended_by == "route completed",
-        **v.figures(),
+        **r.figures,
         "teleports": len(fleet.teleports), "teleport_events": fleet.teleports,
-        "ego_teleported": any(e["id"] == c.vid for e in fleet.teleports),
+        "ego_teleported": any(e["id"] == r.vid for e in fleet.teleports),
         "planner": fleet.setup.planner,
         "wall_time_s": wall,
-        "real_time_factor": duration / wall if wall > 0 else 0.0,
-        "config": v.cfg.to_dict(),
+        "real_time_factor": r.duration / wall if wall > 0 else 0.0,
+        "config": r.cfg.to_dict(),
     }  # fmt: skip
 
 
 def _fleet_summary(fleet: Fleet, head: dict, wall: float) -> dict:
     duration = float(fleet.api.simulation.getTime()) - fleet.begin_time
-    vehicles = [_vehicle_entry(c) for c in fleet.vehicles]
+    vehicles = [_vehicle_entry(c) for c in fleet.finished]
     pairs = _pair_collisions(fleet)
     return {
         **head, "planner": fleet.setup.planner, "selection": fleet.select.describe(),
@@ -414,7 +355,8 @@ def _fleet_summary(fleet: Fleet, head: dict, wall: float) -> dict:
         "vehicles_failed": sum(e["status"] == "failed" for e in vehicles),
         "vehicles_completed_route": sum(e["route_completed"] for e in vehicles),
         "declined_vehicles": len(fleet.declined), "declined": fleet.declined,
-        "not_departed": sorted(set(fleet.select.ids) - {c.vid for c in fleet.vehicles}),
+        "not_departed": sorted(set(fleet.select.ids) - {c.vid for c in fleet.finished}),
+        **_totals(vehicles),
         "collisions": len(pairs), "collision_events": pairs,
         "sumo_collisions": len(fleet.network_collisions.events),
         "sumo_collision_events": fleet.network_collisions.events,
@@ -426,27 +368,21 @@ def _fleet_summary(fleet: Fleet, head: dict, wall: float) -> dict:
     }  # fmt: skip
 
 
-def _duration(v) -> float:
-    t = v.trajectory.column("t")
-    return float(t[-1] - t[0]) if len(t) > 1 else 0.0
-
-
 def _vehicle_entry(c: Controlled) -> dict:
-    v = c.vehicle
+    r = c.result
     return {
         "id": c.vid, "status": _vehicle_status(c), "taken_over_s": c.taken_over_s,
         "released_s": c.released_s, "released_why": c.released_why,
         "route_completed": c.released_why == "route completed",
-        "simulated_duration_s": _duration(v), "controller_ticks": len(v.trajectory),
-        **v.figures(),
+        "simulated_duration_s": r.duration, "controller_ticks": r.rows, **r.figures,
     }  # fmt: skip
 
 
 def _pair_collisions(fleet: Fleet) -> list[dict]:
     """Contacts of controlled vehicles, one per pair and onset (two controlled vehicles
     both see theirs), with the controlled vehicles whose check found them at fault."""
-    seen = sorted(((e["t"], c.vid, e) for c in fleet.vehicles for e in c.vehicle.contacts.events),
-                  key=lambda item: item[:2])  # fmt: skip
+    seen = sorted(((e["t"], r.vid, e) for r in fleet.results
+                   for e in r.figures["collision_events"]), key=lambda item: item[:2])  # fmt: skip
     merged: dict[tuple[str, str], dict] = {}
     out = []
     for _, vid, e in seen:

@@ -36,8 +36,17 @@ import pandas as pd
 
 from sumo_apf import metrics
 from sumo_apf.config import SimConfig, default_config, periods_in_plant_steps
-from sumo_apf.controlled import PLANNERS, ControlledVehicle, DriveSetup, StepView
+from sumo_apf.controlled import (
+    PLANNERS,
+    TRAFFIC_COLUMNS,
+    TRAJECTORY_COLUMNS,
+    ControlledVehicle,
+    DriveSetup,
+    StepView,
+    VehicleResult,
+)
 from sumo_apf.errors import InputError, SimulationError
+from sumo_apf.recorder import ParquetAppender, write_json
 from sumo_apf.sumo.network import read_net
 
 # SUMO vehicle classes a share or a vType selection may take over (a car's dynamics).
@@ -88,16 +97,15 @@ class Selection:
 
 @dataclass
 class Controlled:
-    """A controlled vehicle with its take-over and release."""
+    """A controlled vehicle with its take-over and release: ``vehicle`` while driven,
+    ``result`` once released."""
 
-    vehicle: ControlledVehicle
+    vid: str
+    vehicle: ControlledVehicle | None
     taken_over_s: float
     released_s: float | None = None
     released_why: str = ""
-
-    @property
-    def vid(self) -> str:
-        return self.vehicle.vid
+    result: VehicleResult | None = None
 
 
 @dataclass
@@ -129,10 +137,13 @@ class Fleet:
         seed: int = 42,
         where: str = "",
         desired_speed_from_sumo: bool = True,
+        out_dir: str | Path | None = None,
     ) -> None:
         """``net``: the ``.net.xml`` path or a sumolib net; ``seed`` seeds perception
         noise; ``where`` names the run in messages; ``desired_speed_from_sumo``: each
-        vehicle aims for its own SUMO desired speed (False: ``ego.desired_speed``)."""
+        vehicle aims for its own SUMO desired speed (False: ``ego.desired_speed``);
+        ``out_dir``: the run folder, written by ``close`` (each released vehicle's logs
+        go there as it is released, so memory stays flat over a long run)."""
         if planner not in (*PLANNERS, "sumo"):
             known = ", ".join((*PLANNERS, "sumo"))
             raise InputError(f"unknown planner '{planner}' (known: {known})")
@@ -152,8 +163,23 @@ class Fleet:
         self.teleports: list[dict] = []
         self.sumo_step_time = 0.0  # [s] wall clock in simulationStep, when the loop times it
         self.steps = 0
+        self.out_dir = Path(out_dir) if out_dir is not None else None
+        self._logs: tuple[ParquetAppender, ParquetAppender] | None = None
+        if self.out_dir is not None:
+            from sumo_apf.cosim import prepare_out_dir
+
+            prepare_out_dir(self.out_dir)
+            self._logs = (
+                ParquetAppender(self.out_dir / "trajectory.parquet", empty_trajectory()),
+                ParquetAppender(self.out_dir / "traffic.parquet", empty_traffic()),
+            )
         self.begin_time = float(api.simulation.getTime())  # [s] when the fleet was attached
         self.wall_start = time.perf_counter()
+
+    @property
+    def results(self) -> list[VehicleResult]:
+        """The released vehicles' results, in release order."""
+        return [c.result for c in self.finished]
 
     @property
     def vehicles(self) -> list[Controlled]:
@@ -194,11 +220,16 @@ class Fleet:
                 raise
             self.declined.append({"t": t, "id": vid, "reason": str(exc)})
             return
-        self.active[vid] = Controlled(vehicle, t)
+        self.active[vid] = Controlled(vid, vehicle, t)
 
     def _release(self, c: Controlled, t: float, why: str, present: bool) -> None:
         c.vehicle.release(why, present)
         c.released_s, c.released_why = t, why
+        c.result, c.vehicle = c.vehicle.finish(), None  # its planner and plant go
+        if self._logs is not None:  # its logs to disk now, not at the end
+            self._logs[0].append(c.result.trajectory)
+            self._logs[1].append(c.result.traffic)
+            c.result.trajectory = c.result.traffic = None
         self.finished.append(self.active.pop(c.vid))
 
     def release(self, vid: str, why: str = "released by the caller") -> None:
@@ -212,15 +243,17 @@ class Fleet:
         for c in list(self.active.values()):
             self._release(c, t, why, c.vid in present)
 
-    def close(self, out_dir: str | Path, why: str = "end of run") -> dict:
-        """Release every vehicle still driven and write the run folder; the summary."""
-        from sumo_apf.cosim import fleet_summary, prepare_out_dir, write_run
+    def close(self, why: str = "end of run", status: str = "complete", request=None) -> dict:
+        """Release every vehicle still driven, write the run folder (with ``out_dir``):
+        trajectory.parquet, traffic.parquet, then summary.json; returns the summary."""
+        from sumo_apf.cosim import fleet_summary
 
-        out = Path(out_dir)
-        prepare_out_dir(out)
         self.release_all(why)
-        summary = fleet_summary(self, "complete", why)
-        write_run(out, self, summary)
+        summary = fleet_summary(self, status, why, request)
+        if self._logs is not None:
+            for log in self._logs:
+                log.close()
+            write_json(self.out_dir / "summary.json", metrics.json_safe(summary))
         return summary
 
 
@@ -229,12 +262,14 @@ def _vehicle_seed(seed: int, vid: str) -> int:
     return (seed * 1_000_003 + zlib.crc32(vid.encode())) % 2**32
 
 
-def vehicle_frames(c: Controlled) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
-    """(trajectory with the per-tick metrics, traffic, measured figures) of one vehicle."""
-    v = c.vehicle
-    traj, traffic = v.trajectory.frame(), v.traffic_log.frame()
-    measured, per_tick = metrics.compute(traj, traffic, v.cfg.vehicle, v.cfg.metrics)
-    traj = pd.concat([traj, per_tick], axis=1)
-    traj.insert(0, "id", pd.Series([v.vid] * len(traj), dtype=object))
-    traffic.insert(0, "ego_id", pd.Series([v.vid] * len(traffic), dtype=object))
-    return traj, traffic, measured
+def empty_trajectory() -> pd.DataFrame:
+    cols = {"id": object, **TRAJECTORY_COLUMNS}
+    frame = pd.DataFrame({c: pd.Series(dtype=dt) for c, dt in cols.items()})
+    for c in metrics.PER_TICK_COLUMNS:
+        frame[c] = pd.Series(dtype=float)
+    return frame
+
+
+def empty_traffic() -> pd.DataFrame:
+    cols = {"ego_id": object, **TRAFFIC_COLUMNS}
+    return pd.DataFrame({c: pd.Series(dtype=dt) for c, dt in cols.items()})

@@ -101,3 +101,51 @@ def _json_default(obj: Any) -> Any:
     if isinstance(obj, Path):
         return str(obj)
     raise TypeError(f"cannot serialise {type(obj).__name__}")
+
+
+def _shared_type(t: pa.DataType) -> pa.DataType:
+    """A column type every vehicle's frame can be cast to: one dictionary index width;
+    a column with no value yet (all None: null type) holds strings in later frames."""
+    if pa.types.is_dictionary(t):
+        return pa.dictionary(pa.int32(), pa.string())
+    if pa.types.is_null(t) or pa.types.is_large_string(t):
+        return pa.string()
+    return t
+
+
+class ParquetAppender:
+    """Frames appended as row groups of one Parquet file, renamed into place on close.
+
+    A run's logs reach the disk vehicle by vehicle as each is released, so a long run
+    with many vehicles keeps only the vehicles it is driving in memory. String columns
+    (pandas categoricals) are stored dictionary-encoded with one index width, so the
+    frames of every vehicle share the first frame's schema.
+    """
+
+    def __init__(self, path: Path, empty: pd.DataFrame) -> None:
+        self.path = Path(path)
+        self._tmp = self.path.with_name(f".{self.path.name}.tmp")
+        self._empty = empty
+        self._writer = None
+        self._schema: pa.Schema | None = None
+
+    def append(self, frame: pd.DataFrame) -> None:
+        if not len(frame):
+            return
+        table = pa.Table.from_pandas(frame, preserve_index=False)
+        if self._writer is None:
+            import pyarrow.parquet as pq
+
+            self._schema = pa.schema([f.with_type(_shared_type(f.type)) for f in table.schema],
+                                     metadata=table.schema.metadata)  # fmt: skip
+            self._writer = pq.ParquetWriter(self._tmp, self._schema)
+        self._writer.write_table(table.cast(self._schema))
+
+    def close(self) -> None:
+        """The file in place: every frame appended, or the empty frame's columns."""
+        if self._writer is None:
+            write_parquet(self.path, self._empty)
+            return
+        self._writer.close()
+        self._writer = None
+        os.replace(self._tmp, self.path)

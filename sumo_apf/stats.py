@@ -230,6 +230,38 @@ def paired_comparison(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
     return result.set_index([*group_cols, "planner"]) if len(result) else result
 
 
+def paired_penetration(table: pd.DataFrame) -> pd.DataFrame:
+    """Each penetration against the lowest on the same seeds (and other swept values):
+    mean differences of the network's SSM minimum TTC (clipped to [0, 10] s, none = 10)
+    and of its mean speed [km/h], with 95 % t intervals, and of the network collision
+    rate. Empty when the study does not sweep the penetration."""
+    if "penetration" not in table.columns or table["penetration"].nunique() < 2:
+        return pd.DataFrame()
+    keys = [c for c in sweep_columns(table) if c != "penetration"]
+    ok = table[table["status"] == "complete"].copy()
+    ssm = pd.to_numeric(ok["sumo_ssm_min_ttc_s"]).to_numpy(dtype=float)
+    ok["ssm_clip"] = np.clip(np.where(np.isnan(ssm), np.inf, ssm), 0.0, TTC_CLIP)
+    ok["kmh"] = 3.6 * pd.to_numeric(ok["network_mean_speed_mps"])
+    ok["net_collided"] = (pd.to_numeric(ok["sumo_collisions"]) > 0).astype(float)
+    wide = ok.pivot_table(index=keys, columns="penetration",
+                          values=["ssm_clip", "kmh", "net_collided"], aggfunc="first")  # fmt: skip
+    levels = sorted(ok["penetration"].unique())
+    base = levels[0]
+    rows = []
+    for level in levels[1:]:
+        row = {"penetration": level, "vs": base}
+        for name, col in (("d_ssm_min_ttc_s", "ssm_clip"), ("d_net_kmh", "kmh")):
+            d = (wide[(col, level)] - wide[(col, base)]).dropna().to_numpy()
+            lo, hi = t_interval(d)
+            row.update({name: float(d.mean()) if len(d) else np.nan,
+                        f"{name}_lo": lo, f"{name}_hi": hi})  # fmt: skip
+            row["pairs"] = len(d)
+        c = (wide[("net_collided", level)] - wide[("net_collided", base)]).dropna()
+        row["d_net_collision_rate"] = float(c.mean()) if len(c) else np.nan
+        rows.append(row)
+    return pd.DataFrame(rows).set_index("penetration")
+
+
 def plot_batch(table: pd.DataFrame, by: list[str], out_dir: Path) -> list[Path]:
     """Minimum-TTC CDF per group, and collision rate against demand per planner (PNG)."""
     import matplotlib

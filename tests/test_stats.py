@@ -66,3 +66,39 @@ def test_paired_comparison_interval_and_equal_pairs():
     assert one["d_min_ttc_hi"] == pytest.approx(-0.625 + half, abs=1e-9)
     same = p.loc[(2.0, "sumo")]
     assert (same["d_min_ttc_lo"], same["d_min_ttc_hi"]) == (0.0, 0.0)
+
+
+def _penetration_table() -> pd.DataFrame:
+    """Three seeds at 0 and 0.5: SSM minimum TTC 2.0 -> 3.0 s (+1 each), speed 20 -> 18 m/s
+    on two seeds and 20 -> 19 on the third; one collision at 0.5."""
+    rows = []
+    for seed, (ttc, speed, hit) in enumerate([(2.0, 20.0, 0), (2.0, 20.0, 0), (2.0, 20.0, 0)]):
+        rows.append({"run_id": f"a{seed}", "seed": seed, "penetration": 0.0,
+                     "status": "complete", "sumo_ssm_min_ttc_s": ttc,
+                     "network_mean_speed_mps": speed, "sumo_collisions": hit})  # fmt: skip
+        rows.append({"run_id": f"b{seed}", "seed": seed, "penetration": 0.5,
+                     "status": "complete", "sumo_ssm_min_ttc_s": ttc + 1.0,
+                     "network_mean_speed_mps": 18.0 if seed < 2 else 19.0,
+                     "sumo_collisions": int(seed == 0)})  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def test_penetration_is_compared_on_the_same_seeds():
+    from sumo_apf.stats import network_figures, paired_penetration
+
+    table = _penetration_table()
+    paired = paired_penetration(table)
+    row = paired.loc[0.5]
+    assert row["pairs"] == 3 and row["vs"] == 0.0
+    assert row["d_ssm_min_ttc_s"] == pytest.approx(1.0)
+    assert row["d_ssm_min_ttc_s_lo"] == pytest.approx(1.0)  # every pair +1: a point
+    d = 3.6 * np.array([-2.0, -2.0, -1.0])
+    assert row["d_net_kmh"] == pytest.approx(d.mean())
+    assert (row["d_net_kmh_lo"], row["d_net_kmh_hi"]) == pytest.approx(t_interval(d))
+    assert row["d_net_collision_rate"] == pytest.approx(1 / 3)
+    figures = network_figures(table[table["penetration"] == 0.5])
+    assert figures["net_collision_rate"] == pytest.approx(1 / 3)
+    assert (figures["net_collision_lo"], figures["net_collision_hi"]) == pytest.approx(wilson(1, 3))
+    assert figures["net_kmh"] == pytest.approx(3.6 * (18 + 18 + 19) / 3)
+    assert figures["ssm_min_ttc_q50"] == pytest.approx(3.0)
+    assert paired_penetration(table[table["penetration"] == 0.0]).empty

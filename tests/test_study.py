@@ -104,3 +104,28 @@ def test_scaled_sumocfg_scales_every_type_but_the_egos(tmp_path):
     routes = ET.parse(root.find("input/route-files").get("value")).getroot()
     scales = {vt.get("id"): vt.get("scale") for vt in routes.iter("vType")}
     assert scales == {"ego_type": None, "car": "0.5", "truck": "0.5"}
+
+
+def test_penetration_is_a_sweep_key_with_its_own_run_ids(tmp_path):
+    study = load_study(write(tmp_path, "ssm = true\n[sweep]\nseed = [1, 2]\n"
+                                       "penetration = [0.0, 0.25]\n"))  # fmt: skip
+    assert [(r.seed, r.penetration, r.ssm) for r in study.runs] == [
+        (1, 0.0, True), (1, 0.25, True), (2, 0.0, True), (2, 0.25, True)]  # fmt: skip
+    assert study.runs[1].sweep_values()["penetration"] == 0.25
+    assert len({r.run_id for r in study.runs}) == 4
+    # a one-ego study's ids are what they were before penetration existed
+    plain = load_study(write(tmp_path, "[sweep]\nseed = [1]\n", "plain.toml"))
+    assert "penetration" not in plain.runs[0].sweep_values()
+    with pytest.raises(InputError, match=r"sweep.penetration value 1.5: expected a share"):
+        load_study(write(tmp_path, "[sweep]\npenetration = [0.5, 1.5]\n", "bad.toml"))
+    with pytest.raises(InputError, match="study.ssm"):
+        load_study(write(tmp_path, 'ssm = "yes"\n', "bad2.toml"))
+
+
+def test_sumo_home_in_the_base_names_sumos_own_scenarios(tmp_path, monkeypatch):
+    import sumo
+
+    monkeypatch.delenv("SUMO_HOME", raising=False)
+    path = tmp_path / "s.toml"
+    path.write_text('[study]\nbase = "${SUMO_HOME}/tools/game/ramp.sumocfg"\nend = 5.0\n')
+    assert load_study(path).base == (Path(sumo.SUMO_HOME) / "tools/game/ramp.sumocfg").resolve()

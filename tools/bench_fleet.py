@@ -1,0 +1,108 @@
+"""Cost of a SUMO step against the number of vehicles the stack drives (mixed traffic).
+
+Drives every road vehicle of the dense curve (penetration 1.0) through the public plugin
+API (``sumo_apf.Fleet`` on libsumo), timing each SUMO step (simulationStep + fleet.step)
+and counting the vehicles driven in it, so one run sweeps from 1 vehicle up to the ~60
+the road holds. Prints, per band around 1, 10, 30 and 50 driven vehicles: median wall
+time per SUMO step and per driven vehicle, and the real-time factor of one core; and the
+process's resident memory over the run (flat: no growth per vehicle taken over and
+released).
+
+    python tools/bench_fleet.py [--end 240] [--repeats 1] [--json FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import psutil
+
+ROOT = Path(__file__).resolve().parent.parent
+BANDS = (1, 10, 30, 50)  # driven vehicles: a step counts for a band within +-15 % (+-1)
+
+
+def measure(end: float, seed: int) -> dict:
+    import libsumo
+    from sumolib import checkBinary
+
+    import sumo_apf
+
+    cfg = ROOT / "networks" / "curve_dense.sumocfg"
+    libsumo.start([checkBinary("sumo"), "-c", str(cfg), "--seed", str(seed), "--no-step-log",
+                   "true", "--collision.action", "warn", "--end", str(end)])  # fmt: skip
+    try:
+        out = tempfile.mkdtemp(prefix="bench-fleet-")
+        fleet = sumo_apf.Fleet(libsumo, ROOT / "networks" / "curve.net.xml",
+                               sumo_apf.Selection(penetration=1.0, seed=seed),
+                               out_dir=out)  # fmt: skip
+        step = libsumo.simulation.getDeltaT()
+        counts, walls, rss = [], [], []
+        process = psutil.Process()
+        while libsumo.simulation.getTime() < end - 1e-9:
+            c0 = time.perf_counter()
+            libsumo.simulationStep()
+            fleet.step()
+            walls.append(time.perf_counter() - c0)
+            counts.append(len(fleet.active))
+            if len(walls) % 200 == 0:
+                rss.append(process.memory_info().rss / 2**20)
+        summary = fleet.close()
+        shutil.rmtree(out)
+    finally:
+        libsumo.close()
+    return {"step_s": step, "counts": counts, "walls": walls, "rss_mb": rss,
+            "controlled": summary["controlled_vehicles"]}  # fmt: skip
+
+
+def bands(result: dict) -> list[dict]:
+    counts, walls = np.array(result["counts"]), np.array(result["walls"])
+    rows = []
+    for n in BANDS:
+        tol = max(1, round(0.15 * n))
+        sel = np.abs(counts - n) <= tol
+        if not sel.any():
+            rows.append({"vehicles": n, "steps": 0})
+            continue
+        ms = 1e3 * float(np.median(walls[sel]))
+        mean_n = float(np.mean(counts[sel]))
+        rows.append({
+            "vehicles": n, "steps": int(sel.sum()), "ms_per_step": ms,
+            "ms_per_vehicle": ms / mean_n, "rtf": 1e3 * result["step_s"] / ms,
+        })  # fmt: skip
+    return rows
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--end", type=float, default=240.0, help="simulated seconds (default 240)")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--json", help="also write the figures here")
+    args = ap.parse_args(argv)
+    result = measure(args.end, args.seed)
+    rows = bands(result)
+    print(f"dense curve, every road vehicle driven, {result['controlled']} vehicles over "
+          f"{args.end:g} s, SUMO step {1e3 * result['step_s']:.0f} ms")  # fmt: skip
+    print(f"{'driven':>7} {'steps':>6} {'ms/step':>8} {'ms/veh':>7} {'RTF':>6}")
+    for r in rows:
+        if r["steps"]:
+            print(f"{r['vehicles']:>7} {r['steps']:>6} {r['ms_per_step']:>8.2f} "
+                  f"{r['ms_per_vehicle']:>7.2f} {r['rtf']:>6.2f}")  # fmt: skip
+        else:
+            print(f"{r['vehicles']:>7} {0:>6}  (never that many on the road)")
+    rss = result["rss_mb"]
+    if rss:
+        print(f"resident memory [MB]: first {rss[0]:.0f}, max {max(rss):.0f}, last {rss[-1]:.0f}")
+    if args.json:
+        Path(args.json).write_text(json.dumps({"bands": rows, "rss_mb": rss}, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
