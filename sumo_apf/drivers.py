@@ -210,7 +210,12 @@ class PlannedEgo:
 
     def write_back(self, bridge: SumoBridge) -> None:
         pose = self.pose
-        bridge.write_ego(pose.x, pose.y, pose.yaw, pose.speed)
+        s, _ = self.frenet(pose.x, pose.y)
+        xf, yf = bridge.front_bumper(pose.x, pose.y, pose.yaw)
+        reach = self.cfg.vehicle.length  # [m] the bumper lies within this ahead of the CG's s
+        s_f, d_f = self.line.frenet_near(xf, yf, s, s + reach)
+        on_road = float(self.layout.off_road(s_f, d_f)) == 0.0
+        bridge.write_ego(pose.x, pose.y, pose.yaw, pose.speed, exact=on_road)
 
     def observe(self, bridge: SumoBridge, t: float) -> None:
         """Nothing to read: the plant is the truth."""

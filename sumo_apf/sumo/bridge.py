@@ -23,6 +23,16 @@ from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import Neighbours
 
 _LOCATE_WINDOW = 15.0  # [m] around the lane-mapped s in which a neighbour is projected
+# moveToXY's keepRoute bits: 1 maps the vehicle onto the nearest lane of its own route
+# (SUMO knows its lane, leader, next light); 2 keeps the exact position given. Without
+# bit 2 SUMO (no sublane model) puts the front bumper on the centre line of that lane:
+# what every other vehicle sees jumps a lane width in the middle of a lane change, and a
+# front bumper past the end of an acceleration lane lands on the main road's lane beside
+# it (measured on SUMO's ramp: 3 m; with bit 2 it is off every lane there instead, see
+# write_ego). An edge/lane hint does not help: with bit 1 SUMO uses it only among the
+# lanes of the edge it already chose as nearest, never on a junction's internal lane.
+KEEP_ROUTE_NEAREST_LANE = 1
+KEEP_ROUTE_EXACT = 1 | 2
 
 
 def nav_angle_to_yaw(angle_deg):
@@ -168,14 +178,24 @@ class SumoBridge:
         x, y = front_to_point(xf, yf, yaw, self.vehicle.cg_to_front)
         return EgoPose(float(x), float(y), yaw, float(veh.getSpeed(self.ego_id)))
 
-    def write_ego(self, x: float, y: float, yaw: float, speed: float) -> None:
-        """Place the ego (CG at x, y) for SUMO's next step; SUMO's traffic reacts to it."""
-        xf = x + self.vehicle.cg_to_front * math.cos(yaw)
-        yf = y + self.vehicle.cg_to_front * math.sin(yaw)
+    def front_bumper(self, x: float, y: float, yaw: float) -> tuple[float, float]:
+        """[m] the front bumper's centre (SUMO's vehicle position) of the CG at x, y."""
+        front = self.vehicle.cg_to_front
+        return x + front * math.cos(yaw), y + front * math.sin(yaw)
+
+    def write_ego(self, x: float, y: float, yaw: float, speed: float, exact: bool = True) -> None:
+        """Place the ego (CG at x, y) for SUMO's next step; SUMO's traffic reacts to it.
+
+        ``exact``: at the given position (``KEEP_ROUTE_EXACT``). False, for a front bumper
+        off the road (past the end of an ending lane): there SUMO would take the vehicle
+        off every lane, out of its neighbours' view and with an empty context subscription
+        of its own, so it is mapped onto the nearest lane of its route instead.
+        """
+        xf, yf = self.front_bumper(x, y, yaw)
         veh = self.api.vehicle
         veh.setSpeed(self.ego_id, max(speed, 0.0))
-        # keepRoute=1: map onto the ego's route edges (any lane), so SUMO knows its lane.
-        veh.moveToXY(self.ego_id, "", -1, xf, yf, float(yaw_to_nav_angle(yaw)), 1)
+        keep = KEEP_ROUTE_EXACT if exact else KEEP_ROUTE_NEAREST_LANE
+        veh.moveToXY(self.ego_id, "", -1, xf, yf, float(yaw_to_nav_angle(yaw)), keep)
 
     def neighbours(
         self,

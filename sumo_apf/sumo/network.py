@@ -367,8 +367,9 @@ def _fill_junctions(grid, C, W, V, shapes) -> None:
 
 
 def _feeder_stretches(net, edges, index, i, known, route_ids) -> list[CorridorLane]:
-    """Lanes outside the route that lead into edge i's lanes (on-ramps, side roads): a
-    vehicle on one is placed where it will enter, at the start of the lane it joins."""
+    """Lanes outside the route that lead into edge i's lanes (on-ramps, side roads), and
+    the junction lanes of their connections: a vehicle on one is placed where it will
+    enter, at the start of the lane it joins."""
     starts = {st.lane_id: st for st in known}
     out = []
     for r, lane in enumerate(edges[i]):
@@ -382,12 +383,21 @@ def _feeder_stretches(net, edges, index, i, known, route_ids) -> list[CorridorLa
                 for c in src.getOutgoing():
                     if c.getToLane() is not lane:
                         continue
-                    via = sum(net.getLane(v).getLength() for v, _ in _via_shapes(net, c))
-                    total = src.getLength() + via
-                    pos = np.array([0.0, src.getLength()])
+                    k = index[i][r]
+                    vias = [(v, net.getLane(v).getLength()) for v, _ in _via_shapes(net, c)]
+                    ahead = sum(length for _, length in vias)  # [m] lane end to entry
                     s_in = float(target.s[0])
-                    s = np.array([s_in - total, s_in - via])
-                    out.append(CorridorLane(src.getID(), index[i][r], pos, s, feeder=True))
+                    pos = np.array([0.0, src.getLength()])
+                    s = np.array([s_in - ahead - src.getLength(), s_in - ahead])
+                    out.append(CorridorLane(src.getID(), k, pos, s, feeder=True))
+                    # its junction lanes too: a vehicle crossing the junction would
+                    # otherwise be on another road, out of view, until it has entered
+                    for vid, length in vias:
+                        if length > 0.0:
+                            pos = np.array([0.0, length])
+                            s = np.array([s_in - ahead, s_in - ahead + length])
+                            out.append(CorridorLane(vid, k, pos, s, feeder=True))
+                        ahead -= length
     return out
 
 
