@@ -97,7 +97,11 @@ closing speed when closing. L is the ego's ``lane`` at every tick and, while ``m
 "change"``, also the target lane: the ego's lane at the last tick of that change episode
 (the change ends at the target lane's centre); for an episode cut off by the end of the
 log before the ego crossed, the neighbouring lane on the side the ego moved towards.
-THW = gap / ego speed; DRAC = closing speed^2 / (2 gap).
+THW = gap / ego speed; DRAC = closing speed^2 / (2 gap). In the target lane only a vehicle
+wholly ahead of the ego's front bumper leads: one alongside (overlapping along s) is a
+lateral conflict, which the 2-D TTC and the footprint check measure, not a following one
+(counted as a leader it gave a following TTC of 0 to every car the ego passed while
+changing lanes).
 
 2-D TTC. Both oriented footprints (the ego's centred cg_to_front - length / 2 ahead of its
 CG along its heading) move on at their current velocity vectors (ego: body ``vx, vy``
@@ -362,11 +366,16 @@ def _ids_or_none(ids: np.ndarray, vid: np.ndarray, pair: np.ndarray) -> np.ndarr
     return out
 
 
-def _leader(nb: NeighbourTicks, lane_of_tick: np.ndarray, centre_s: np.ndarray, n: int):
-    """Pair index of the leader in lane ``lane_of_tick`` at each tick, -1 if none."""
+def _leader(nb: NeighbourTicks, lane_of_tick: np.ndarray, centre_s: np.ndarray, n: int,
+            front_s: np.ndarray | None = None):  # fmt: skip
+    """Pair index of the leader in lane ``lane_of_tick`` at each tick, -1 if none; with
+    ``front_s``, only a vehicle wholly ahead of the ego's front bumper leads (a car
+    alongside in a target lane is a lateral conflict, the 2-D TTC's, not one to follow)."""
     rear = nb.s - 0.5 * nb.length
     # lane -1: a vehicle on another road (off the ego's corridor) is nobody's leader
     mask = (nb.lane == lane_of_tick[nb.tick]) & (nb.lane >= 0) & (nb.s > centre_s[nb.tick])
+    if front_s is not None:
+        mask &= rear > front_s[nb.tick]
     return nearest_per_tick(nb.tick, mask, rear, n), rear
 
 
@@ -428,8 +437,8 @@ def compute(
     front_s = s + vehicle.cg_to_front
 
     # following TTC: leader in the ego's lane, and in the target lane during changes
-    def to_leader(lanes: np.ndarray):
-        pair, rear = _leader(nb, lanes, centre_s, n)
+    def to_leader(lanes: np.ndarray, wholly_ahead: bool = False):
+        pair, rear = _leader(nb, lanes, centre_s, n, front_s if wholly_ahead else None)
         has = pair >= 0
         gap = np.full(n, np.inf)
         closing = np.full(n, np.nan)
@@ -442,7 +451,7 @@ def compute(
     if "plan_target_lane" in trajectory:  # the planner's own word, where it gives one
         planned = trajectory["plan_target_lane"].to_numpy()
         target = np.where(is_change & (planned >= 0), planned, target)
-    t_lead, gap_target, _, ttc_target, _, _ = to_leader(target)
+    t_lead, gap_target, _, ttc_target, _, _ = to_leader(target, wholly_ahead=True)
     ttc_min = np.minimum(ttc, ttc_target)
     tet, tit = exposure(ttc_min, dt, params.ttc_threshold)
 

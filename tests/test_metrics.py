@@ -224,6 +224,27 @@ def test_lane_change_adds_the_target_lane_leader():
     assert summary["min_ttc_s"] == pytest.approx(6.0 - 3.98, abs=1e-9)
 
 
+def test_a_car_alongside_in_the_target_lane_is_no_leader_to_follow():
+    """Ego (20 m/s) changes 0 -> 1 over t in [1, 3) while passing a 15 m/s car in lane 1
+    whose centre is 1 m ahead of the ego's at t = 1: overlapping along s, it is alongside
+    (a lateral conflict), not a target-lane leader with TTC 0. Breaks with the old mask
+    (any centre ahead), which gave ttc_target_s = 0 for every tick it was alongside."""
+    t = np.arange(0, 200) * 0.02
+    t_sumo = np.arange(0, 81) * 0.05
+    changing = (t >= 1.0) & (t < 3.0)
+    d = np.clip(2.0 * (t - 1.0), 0.0, 4.0)
+    lane = (t >= 2.0).astype(np.int64)
+    traj = trajectory(t, 20.0 * t, 20.0, d=d, lane=lane, mode=np.where(changing, "change", "keep"))
+    centre = 20.0 * 1.0 + (EGO.cg_to_front - 0.5 * EGO.length) + 1.0  # 1 m ahead at t = 1
+    beside = vehicle("beside", t_sumo, centre - 15.0 + 15.0 * t_sumo, 15.0, d=4.0, lane=1)
+    _, per_tick = metrics.compute(traj, traffic(beside), EGO)
+    before_ego_passes = changing & (t < 1.2)  # its centre still ahead of the ego's
+    assert before_ego_passes.any()
+    assert np.isinf(per_tick["ttc_target_s"][changing]).all()
+    assert (per_tick["target_leader_id"][before_ego_passes].isna()
+            | (per_tick["target_leader_id"][before_ego_passes] == "")).all()  # fmt: skip
+
+
 def test_target_lane_of_a_change_cut_off_by_the_end_of_the_log():
     is_change = np.array([0, 1, 1, 1, 0, 0, 1, 1], dtype=bool)
     lane = np.array([1, 1, 1, 0, 0, 0, 0, 0])
