@@ -94,10 +94,35 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
     net = read_net(sumo_cfg.net_file)
     end = request.end if request.end is not None else sumo_cfg.end
     prepare_out_dir(request.out_dir)
-    scripts = SpeedScripts(request.scripted)
     options = tripinfo_options(request.out_dir)
     if request.ssm:
         options += ssm_options(select.ids, request.out_dir, cfg)
+    try:
+        summary, fleet = _simulate(request, sumo_cfg, net, select, end, options, progress)
+    except InputError:
+        if not (request.out_dir / "summary.json").is_file():  # refused: leave no files
+            for name in (TRIPINFO_FILE, SSM_FILE):
+                (request.out_dir / name).unlink(missing_ok=True)
+        raise
+    # SUMO writes its trip and SSM files when the simulation closes
+    hours = summary["simulated_duration_s"] / 3600.0
+    controlled = {r.vid: r.path_length for r in fleet.results}
+    network = read_tripinfo(request.out_dir / TRIPINFO_FILE, controlled, hours)
+    summary["network"] = network
+    for key in ("mean_speed_mps", "time_loss_per_km_s", "throughput_vph"):
+        summary[f"network_{key}"] = network["all"][key]  # flat, for a batch's table
+    if request.ssm:
+        summary.update(read_ssm(request.out_dir / SSM_FILE, cfg.metrics.ssm_ttc,
+                                cfg.metrics.ttc_threshold))  # fmt: skip
+    write_json(request.out_dir / "summary.json", metrics.json_safe(summary))
+    return summary
+
+
+def _simulate(request: RunRequest, sumo_cfg, net, select: Selection, end, options,
+              progress) -> tuple[dict, Fleet]:  # fmt: skip
+    """SUMO with the fleet, from the start to the run's end; (summary, fleet)."""
+    cfg = request.config
+    scripts = SpeedScripts(request.scripted)
     with SumoSession(sumo_cfg, request.seed, request.gui, options) as session:
         api = session.api
         fleet = Fleet(api, net, select, cfg, request.planner, request.seed,
@@ -115,18 +140,7 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
             raise
         finally:
             summary = fleet.close(ended_by, status, request)
-    # SUMO writes its trip and SSM files when the simulation closes
-    hours = summary["simulated_duration_s"] / 3600.0
-    controlled = {r.vid: r.path_length for r in fleet.results}
-    network = read_tripinfo(request.out_dir / TRIPINFO_FILE, controlled, hours)
-    summary["network"] = network
-    for key in ("mean_speed_mps", "time_loss_per_km_s", "throughput_vph"):
-        summary[f"network_{key}"] = network["all"][key]  # flat, for a batch's table
-    if request.ssm:
-        summary.update(read_ssm(request.out_dir / SSM_FILE, cfg.metrics.ssm_ttc,
-                                cfg.metrics.ttc_threshold))  # fmt: skip
-    write_json(request.out_dir / "summary.json", metrics.json_safe(summary))
-    return summary
+    return summary, fleet
 
 
 def _selection(request: RunRequest) -> Selection:

@@ -164,3 +164,14 @@ def test_the_readme_traci_example_runs(tmp_path, monkeypatch):
     traj = pd.read_parquet(tmp_path / "runs" / "traci-example" / "trajectory.parquet")
     assert set(traj["id"]) == {v["id"] for v in summary["vehicles"]}
     assert os.environ.get("SUMO_APF_NO_TRACI") is None  # ran with plain traci
+
+
+def test_a_refused_run_leaves_no_folder(tmp_path, capsys):
+    from sumo_apf.cli import main
+
+    out = tmp_path / "new" / "run"
+    code = main(["run", str(ROOT / "networks" / "curve.sumocfg"), "--ego", "nobody",
+                 "--end", "3", "--out", str(out), "--quiet"])  # fmt: skip
+    assert code == 2
+    assert "ego 'nobody' never departed" in capsys.readouterr().err
+    assert not (tmp_path / "new").exists()  # SUMO's trip file is not left behind either
