@@ -268,10 +268,10 @@ def _cmd_plot(args: argparse.Namespace) -> int:
 
     runs = [Path(r) for r in args.runs]
     out = Path(args.out) if args.out else runs[0] / "figures"
-    for path in plot_runs(runs, out, fmt=args.format, labels=args.labels):
+    for path in plot_runs(runs, out, fmt=args.format, labels=args.labels, vehicle=args.vehicle):
         print(path)
     if args.animate:
-        print(animate_run(runs[0], out / "run.gif"))
+        print(animate_run(runs[0], out / "run.gif", vehicle=args.vehicle))
     return 0
 
 
@@ -437,6 +437,8 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--format", default="png", choices=["png", "svg", "pdf"])
     f.add_argument("--labels", nargs="+", help="legend label per run (default: folder names)")
     f.add_argument("--animate", action="store_true", help="also a GIF of the first run")
+    f.add_argument("--vehicle", metavar="ID",
+                   help="of runs that drove several vehicles: the one to draw")
     f.set_defaults(func=_cmd_plot)
 
     st = sub.add_parser(

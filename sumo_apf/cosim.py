@@ -12,6 +12,7 @@ simulation or at its end time, with per-vehicle figures, totals and SUMO's trip 
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.metadata
 import math
 import time
@@ -389,6 +390,7 @@ def _vehicle_entry(c: Controlled) -> dict:
         "released_s": c.released_s, "released_why": c.released_why,
         "route_completed": c.released_why == "route completed",
         "simulated_duration_s": r.duration, "controller_ticks": r.rows, **r.figures,
+        "vehicle_params": dataclasses.asdict(r.cfg.vehicle),  # its own size
     }  # fmt: skip
 
 

@@ -33,17 +33,31 @@ from sumo_apf.sumo.network import RouteGeometry, read_net, route_geometry  # noq
 from sumo_apf.sumo.session import read_sumocfg  # noqa: E402
 
 
-def load_run(run_dir: Path) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
-    """summary, trajectory and traffic of a finished run folder."""
+def load_run(run_dir: Path, vehicle: str | None = None) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
+    """summary, trajectory and traffic of a finished run folder; of a run that drove
+    several vehicles, those of ``vehicle`` (its entry under ``vehicles`` as the summary)."""
     summary_path = run_dir / "summary.json"
     if not summary_path.is_file():
         raise InputError(f"{run_dir}: not a finished run (no summary.json)")
     summary = json.loads(summary_path.read_text())
-    return (
-        summary,
-        pd.read_parquet(run_dir / "trajectory.parquet"),
-        pd.read_parquet(run_dir / "traffic.parquet"),
-    )
+    traj = pd.read_parquet(run_dir / "trajectory.parquet")
+    traffic = pd.read_parquet(run_dir / "traffic.parquet")
+    if "vehicles" not in summary:
+        return summary, traj, traffic
+    ids = [v["id"] for v in summary["vehicles"]]
+    if vehicle is None and len(ids) != 1:
+        shown = ", ".join(ids[:5]) + (", ..." if len(ids) > 5 else "")
+        raise InputError(f"{run_dir}: the run drove {len(ids)} vehicles; choose one with "
+                         f"--vehicle ID ({shown})")  # fmt: skip
+    vehicle = vehicle if vehicle is not None else ids[0]
+    if vehicle not in ids:
+        raise InputError(f"{run_dir}: vehicle '{vehicle}' was not driven in this run")
+    entry = next(v for v in summary["vehicles"] if v["id"] == vehicle)
+    config = {**summary.get("config", {}), "vehicle": entry["vehicle_params"]}
+    one = {**{k: v for k, v in summary.items() if k != "vehicles"}, **entry, "config": config,
+           "ego_id": vehicle}  # fmt: skip
+    return (one, traj[traj["id"].astype(str) == vehicle].reset_index(drop=True),
+            traffic[traffic["ego_id"].astype(str) == vehicle].reset_index(drop=True))
 
 
 def run_geometry(summary: dict) -> RouteGeometry:
@@ -308,8 +322,8 @@ def _ego_dims(summary: dict) -> tuple[float, float, float]:
     return dims["length"], dims["width"], shift
 
 
-def _load(run_dir: Path, label: str, geo_cache: dict) -> _Run:
-    summary, traj, traffic = load_run(run_dir)
+def _load(run_dir: Path, label: str, geo_cache: dict, vehicle: str | None = None) -> _Run:
+    summary, traj, traffic = load_run(run_dir, vehicle)
     if traj.empty:
         raise InputError(f"{run_dir}: the run has no trajectory rows")
     key = (summary.get("sumocfg"), tuple(summary.get("route_edges", ())))
@@ -644,14 +658,15 @@ _FIGURES = {
 }
 
 
-def _load_runs(run_dirs: list[Path], labels: list[str] | None) -> list[_Run]:
+def _load_runs(run_dirs: list[Path], labels: list[str] | None,
+               vehicle: str | None = None) -> list[_Run]:  # fmt: skip
     if not run_dirs:
         raise InputError("no run folder given")
     if labels is not None and len(labels) != len(run_dirs):
         raise InputError(f"{len(labels)} labels for {len(run_dirs)} run folders")
     labels = labels or [Path(d).resolve().name for d in run_dirs]
     cache: dict = {}
-    return [_load(Path(d), lab, cache) for d, lab in zip(run_dirs, labels, strict=True)]
+    return [_load(Path(d), lab, cache, vehicle) for d, lab in zip(run_dirs, labels, strict=True)]
 
 
 def _out_dir(out_dir: Path) -> Path:
@@ -663,13 +678,15 @@ def _out_dir(out_dir: Path) -> Path:
 
 
 def plot_runs(
-    run_dirs: list[Path], out_dir: Path, fmt: str = "png", labels: list[str] | None = None
+    run_dirs: list[Path], out_dir: Path, fmt: str = "png", labels: list[str] | None = None,
+    vehicle: str | None = None,
 ) -> list[Path]:
     """The paper's Figs. 8-13 for one run or several overlaid (solid, dashed, dotted…):
-    ``paths``, ``distance``, ``speed`` and ``steering`` as ``<name>.<fmt>`` in out_dir."""
+    ``paths``, ``distance``, ``speed`` and ``steering`` as ``<name>.<fmt>`` in out_dir;
+    ``vehicle``: which driven vehicle of runs that drove several."""
     if fmt not in FORMATS:
         raise InputError(f"figure format '{fmt}': expected one of {', '.join(FORMATS)}")
-    runs = _load_runs(run_dirs, labels)
+    runs = _load_runs(run_dirs, labels, vehicle)
     colours = _colour_map(runs)
     times = _snapshot_times(runs)
     out_dir = _out_dir(Path(out_dir))
@@ -693,6 +710,7 @@ def animate_run(
     speedup: float = 4.0,
     window: float = 120.0,
     max_frames: int = 400,
+    vehicle: str | None = None,
 ) -> Path:
     """A GIF of the run from above: a ``window`` [m] wide view following the ego, the road
     and every perceived vehicle, ``speedup`` times real time (fewer frames past max_frames)."""
@@ -701,7 +719,7 @@ def animate_run(
         raise InputError(f"{out}: the animation is written as a .gif file")
     if fps <= 0 or speedup <= 0:
         raise InputError(f"fps {fps} and speedup {speedup} must be > 0")
-    run = _load_runs([Path(run_dir)], None)[0]
+    run = _load_runs([Path(run_dir)], None, vehicle)[0]
     colours = _colour_map([run])
     traj, traffic, tolerance = run.traj, run.traffic, run.tolerance
     t0, t1 = float(traj["t"].iloc[0]), float(traj["t"].iloc[-1])

@@ -175,3 +175,18 @@ def test_a_refused_run_leaves_no_folder(tmp_path, capsys):
     assert code == 2
     assert "ego 'nobody' never departed" in capsys.readouterr().err
     assert not (tmp_path / "new").exists()  # SUMO's trip file is not left behind either
+
+
+def test_plot_draws_one_driven_vehicle_of_a_share_run(dense_share, tmp_path):
+    from sumo_apf.plots import load_run, plot_runs
+
+    summary, out = dense_share
+    with pytest.raises(InputError, match="choose one with --vehicle"):
+        plot_runs([out], tmp_path / "fig")
+    vid = summary["vehicles"][0]["id"]
+    one, traj, traffic = load_run(out, vid)
+    assert set(traj["id"]) == {vid} and set(traffic["ego_id"]) == {vid}
+    assert one["route_edges"] == summary["vehicles"][0]["route_edges"]
+    assert one["config"]["vehicle"]["length"] == summary["vehicles"][0]["ego_vehicle"]["length_m"]
+    paths = plot_runs([out], tmp_path / "fig", vehicle=vid)
+    assert all(p.stat().st_size > 10_000 for p in paths)
