@@ -298,6 +298,19 @@ def load_study(path: Path) -> Study:
 _INPUT_FILES = ("net-file", "route-files", "additional-files")
 
 
+def _input_files(root: ET.Element) -> list[ET.Element]:
+    """The options that name files the simulation reads: the net, routes and
+    additionals wherever they are, and any other ``*-file(s)`` option of the <input> and
+    <gui_only> sections (SUMO's shipped scenarios name a gui-settings-file, which the
+    copy must still find)."""
+    named = [el for el in root.iter() if el.tag in _INPUT_FILES]
+    for section in root:
+        if section.tag in ("input", "gui_only"):
+            named += [el for el in section if el.tag.endswith(("-file", "-files"))
+                      and el.tag not in _INPUT_FILES]  # fmt: skip
+    return [el for el in named if el.get("value")]
+
+
 def write_scaled_sumocfg(sumocfg: Path, scale: float, folder: Path, ego_id: str = "ego") -> Path:
     """A copy of ``sumocfg`` in ``folder`` with absolute paths and the demand scaled.
 
@@ -309,13 +322,12 @@ def write_scaled_sumocfg(sumocfg: Path, scale: float, folder: Path, ego_id: str 
     sumocfg = Path(sumocfg).resolve()
     folder.mkdir(parents=True, exist_ok=True)
     root = ET.parse(sumocfg).getroot()
-    for el in root.iter():
-        if el.tag in _INPUT_FILES and el.get("value"):
-            paths = [(sumocfg.parent / p.strip()).resolve() for p in el.get("value").split(",")]
-            if el.tag == "route-files" and scale != 1.0:
-                paths = [_scaled_routes(p, scale, folder / f"scaled{i}.{p.name}", ego_id)
-                         for i, p in enumerate(paths)]  # fmt: skip
-            el.set("value", ",".join(str(p) for p in paths))
+    for el in _input_files(root):
+        paths = [(sumocfg.parent / p.strip()).resolve() for p in el.get("value").split(",")]
+        if el.tag == "route-files" and scale != 1.0:
+            paths = [_scaled_routes(p, scale, folder / f"scaled{i}.{p.name}", ego_id)
+                     for i, p in enumerate(paths)]  # fmt: skip
+        el.set("value", ",".join(str(p) for p in paths))
     out = folder / sumocfg.name
     ET.ElementTree(root).write(out, encoding="UTF-8", xml_declaration=True)
     return out

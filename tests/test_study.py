@@ -129,3 +129,19 @@ def test_sumo_home_in_the_base_names_sumos_own_scenarios(tmp_path, monkeypatch):
     path = tmp_path / "s.toml"
     path.write_text('[study]\nbase = "${SUMO_HOME}/tools/game/ramp.sumocfg"\nend = 5.0\n')
     assert load_study(path).base == (Path(sumo.SUMO_HOME) / "tools/game/ramp.sumocfg").resolve()
+
+
+def test_the_copied_sumocfg_still_finds_every_file_it_reads(tmp_path):
+    """SUMO's shipped ramp names a gui-settings-file; SUMO refuses to start a copy that
+    cannot find it (every batch run of the shipped ramp failed so)."""
+    import sumo
+
+    from sumo_apf.sumo.session import SumoSession, read_sumocfg
+
+    shipped = Path(sumo.SUMO_HOME) / "tools" / "game" / "ramp.sumocfg"
+    copy = write_scaled_sumocfg(shipped, 1.0, tmp_path / "sumo")
+    root = ET.parse(copy).getroot()
+    files = [el.get("value") for el in root.iter() if el.tag.endswith(("-file", "-files"))]
+    assert files and all(Path(f).is_absolute() and Path(f).is_file() for f in files)
+    with SumoSession(read_sumocfg(copy), seed=1) as session:
+        session.api.simulationStep()
