@@ -12,7 +12,6 @@ with the controller columns NaN.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import time
 
@@ -25,7 +24,7 @@ from sumo_apf.perception import EgoObservation, Neighbours
 from sumo_apf.planning.road_hazards import SignalPolicy, lane_end_walls
 from sumo_apf.recorder import ColumnLog
 from sumo_apf.sumo.bridge import EgoPose, SumoBridge
-from sumo_apf.vehicle import EgoPlant
+from sumo_apf.vehicle import ActuatorCommand, EgoPlant
 
 
 class FrenetTrack:
@@ -58,6 +57,57 @@ class FrenetTrack:
         return s, d
 
 
+class StageClock:
+    """[s] wall-clock sums per stage of a vehicle's tick (summary.json "timing"; not part
+    of the results). ``start`` then ``lap(stage)`` after each stage: one clock read per
+    stage boundary instead of a pair of reads around every stage."""
+
+    __slots__ = ("totals", "_t")
+
+    def __init__(self, *stages: str) -> None:
+        self.totals = dict.fromkeys(stages, 0.0)
+        self._t = 0.0
+
+    def start(self) -> None:
+        self._t = time.perf_counter()
+
+    def lap(self, stage: str) -> float:
+        """[s] the time since the last start or lap, added to ``stage``."""
+        now = time.perf_counter()
+        spent = now - self._t
+        self.totals[stage] += spent
+        self._t = now
+        return spent
+
+
+# The trajectory columns a PlannedEgo writes, in the order ``_row`` builds them.
+_ROW_COLUMNS = (
+    "t", "x", "y", "yaw", "speed", "vx", "vy", "accel", "lat_accel", "yaw_rate", "s", "d",
+    "lane", "lane_offset", "steer", "steer_cmd", "force", "force_cmd", "ref_x", "ref_y",
+    "ref_yaw", "ref_d", "ref_speed", "lateral_error", "heading_error", "speed_error", "mode",
+    "target_id", "plan_target_lane", "mpc_status", "mpc_ok", "mpc_iterations",
+    "mpc_solve_time", "controller_time", "planner_time", "path_time", "speed_time",
+    "speed_status", "plan_fallback", "emergency",
+)  # fmt: skip
+
+
+def _row(t, st, s, d, lane, lane_offset, step, force_cmd, ref, emergency, controller_time,
+         plan_time) -> tuple:  # fmt: skip
+    """One trajectory row (``_ROW_COLUMNS``) of a controller tick. ``plan_time``: the
+    wall time [s] of a plan made since the last row, None if none was."""
+    lat, info = step.lateral, ref.info
+    planned = plan_time is not None
+    return (
+        t, st.x, st.y, st.yaw, st.speed, st.vx, st.vy, st.ax, st.ay, st.yaw_rate, s, d,
+        lane, lane_offset, st.steer, step.command.steer, st.force, force_cmd,
+        step.ref_x, step.ref_y, step.ref_yaw, step.ref_d, step.ref_speed, step.lateral_error,
+        step.heading_error, st.vx - step.ref_speed, ref.mode, ref.target_id,
+        ref.target_lane, lat.status, lat.ok, lat.iterations, lat.solve_time, controller_time,
+        plan_time if planned else 0.0, info.path_time if planned else 0.0,
+        info.speed_time if planned else 0.0, info.speed_status, info.fallback, emergency,
+    )  # fmt: skip
+
+
 class PlannedEgo:
     def __init__(
         self,
@@ -79,6 +129,7 @@ class PlannedEgo:
         self.periods = periods
         self.t0 = t0
         self.log = log
+        log.check_order(_ROW_COLUMNS)
         self.tracker = Tracker(cfg, line)
         # Start in equilibrium: the force that holds the departure speed on level road.
         hold = self.tracker.pi.resistance(pose.speed, 0.0)
@@ -94,10 +145,13 @@ class PlannedEgo:
         self._signals: tuple = ()
         self._traffic = Neighbours.empty()
         self._unlogged_plan_time: float | None = None  # [s] of a plan not yet in the log
-        self.step_result = None
-        # [s] wall-clock sums per stage (summary.json "timing"; not part of the results)
-        self.timing = {"planner": 0.0, "controller": 0.0, "plant": 0.0, "logging": 0.0,
-                       "ego_frenet": 0.0}  # fmt: skip
+        self.command: ActuatorCommand | None = None  # what the plant is driven with
+        self.clock = StageClock("planner", "controller", "plant", "logging", "ego_frenet")
+
+    @property
+    def timing(self) -> dict[str, float]:
+        """[s] wall-clock sums per stage (summary.json "timing"; not part of the results)."""
+        return self.clock.totals
 
     @property
     def pose(self) -> EgoPose:
@@ -127,28 +181,31 @@ class PlannedEgo:
         """
         self._signals = signals
         p, dt = self.periods, self.cfg.timing.plant_dt
-        clock = time.perf_counter
-        plant_time = 0.0
+        every_plan, every_control = p["planner"], p["controller"]
+        clock, plant = self.clock, self.plant
         for k in range(p["sumo"]):
             # The two periods need not divide each other (50 and 20 ms): each runs on its
             # own ticks; the controller uses the newest plan.
-            if self.tick % p["planner"] == 0:
-                self._plan(traffic.extrapolated(k * dt))
-            if self.tick % p["controller"] == 0:
-                self._control()
-            t0 = clock()
-            self.plant.step(self.step_result.command, dt)
-            plant_time += clock() - t0
+            plan_now = self.tick % every_plan == 0
+            control_now = self.tick % every_control == 0
+            if plan_now or control_now:
+                # the ego's Frenet position and lane, once for both stages of this tick
+                clock.start()
+                st = plant.state
+                s, d = self.frenet(st.x, st.y)
+                lane = self.layout.nearest_lane_at(s, d)
+                clock.lap("ego_frenet")
+                if plan_now:
+                    self._plan(st, s, d, lane, traffic.extrapolated(k * dt))
+                if control_now:
+                    self._control(st, s, d, lane)
+            clock.start()
+            plant.step(self.command, dt)
+            clock.lap("plant")
             self.tick += 1
-        self.timing["plant"] += plant_time
 
-    def _plan(self, traffic: Neighbours) -> None:
-        st = self.plant.state
+    def _plan(self, st, s: float, d: float, lane: int, traffic: Neighbours) -> None:
         t = self.t0 + self.tick * self.cfg.timing.plant_dt
-        t_frenet = time.perf_counter()
-        s, d = self.frenet(st.x, st.y)
-        lane = self.layout.nearest_lane_at(s, d)
-        self.timing["ego_frenet"] += time.perf_counter() - t_frenet
         obs = EgoObservation(t, st.x, st.y, st.yaw, st.speed, st.ax, s, d, lane, st.yaw_rate)
         traffic = lane_end_walls(self.line, self.layout, s, st.speed, traffic, self.cfg.road,
                                  self.cfg.ego.perception_range)  # fmt: skip
@@ -159,54 +216,28 @@ class PlannedEgo:
         traffic = self.signal_policy.walls(
             self.line, self.layout, front, st.speed, self._signals, traffic
         )
-        t_plan = time.perf_counter()
+        self.clock.start()
         self.ref = self.planner.plan(obs, traffic)
-        self._unlogged_plan_time = time.perf_counter() - t_plan
-        self.timing["planner"] += self._unlogged_plan_time
+        self._unlogged_plan_time = self.clock.lap("planner")
 
-    def _control(self) -> None:
-        st = self.plant.state
+    def _control(self, st, s: float, d: float, lane: int) -> None:
         t = self.t0 + self.tick * self.cfg.timing.plant_dt
-        t_frenet = time.perf_counter()
-        s, d = self.frenet(st.x, st.y)
-        lane = self.layout.nearest_lane_at(s, d)
-        timing = self.timing
-        timing["ego_frenet"] += time.perf_counter() - t_frenet
-        # A plan made since the last row is logged (with its times) on this row.
-        planned_now = self._unlogged_plan_time is not None
-        planner_time = self._unlogged_plan_time or 0.0
-        self._unlogged_plan_time = None
         ref = self.ref
-        t_ctrl = time.perf_counter()
+        clock = self.clock
+        clock.start()
         step = self.tracker.step(st, s, d, ref)
         emergency = self.emergency.update(t, s, d, st.vx, self._traffic, (ref.s, ref.d))
+        command = step.command
         if emergency:  # friction-limited braking; the MPC keeps steering
-            step = dataclasses.replace(
-                step, command=dataclasses.replace(step.command, force=-self.emergency.brake_force)
-            )
-        self.step_result = step
-        t_log = time.perf_counter()
-        controller_time = t_log - t_ctrl
-        timing["controller"] += controller_time
-        self.log.append(
-            t=t, x=st.x, y=st.y, yaw=st.yaw, speed=st.speed, vx=st.vx, vy=st.vy,
-            accel=st.ax, lat_accel=st.ay, yaw_rate=st.yaw_rate, s=s, d=d, lane=lane,
-            lane_offset=d - self.layout.centre_at(s, lane), steer=st.steer,
-            steer_cmd=step.command.steer, force=st.force, force_cmd=step.command.force,
-            ref_x=step.ref_x, ref_y=step.ref_y, ref_yaw=step.ref_yaw, ref_d=step.ref_d,
-            ref_speed=step.ref_speed, lateral_error=step.lateral_error,
-            heading_error=step.heading_error, speed_error=st.vx - step.ref_speed,
-            mode=ref.mode, target_id=ref.target_id, plan_target_lane=ref.target_lane,
-            mpc_status=step.lateral.status,
-            mpc_ok=step.lateral.ok, mpc_iterations=step.lateral.iterations,
-            mpc_solve_time=step.lateral.solve_time, controller_time=controller_time,
-            planner_time=planner_time,
-            path_time=ref.info.path_time if planned_now else 0.0,
-            speed_time=ref.info.speed_time if planned_now else 0.0,
-            speed_status=ref.info.speed_status, plan_fallback=ref.info.fallback,
-            emergency=emergency,
-        )  # fmt: skip
-        timing["logging"] += time.perf_counter() - t_log
+            command = ActuatorCommand(command.steer, -self.emergency.brake_force)
+        self.command = command
+        controller_time = clock.lap("controller")
+        # A plan made since the last row is logged (with its times) on this row.
+        lane_offset = d - self.layout.centre_at(s, lane)
+        self.log.append_row(_row(t, st, s, d, lane, lane_offset, step, command.force, ref,
+                                 emergency, controller_time, self._unlogged_plan_time))  # fmt: skip
+        self._unlogged_plan_time = None
+        clock.lap("logging")
 
     def write_back(self, bridge: SumoBridge) -> None:
         pose = self.pose

@@ -182,7 +182,9 @@ class ClarabelQp:
         b: np.ndarray,
         P_data: np.ndarray | None = None,
         A_data: np.ndarray | None = None,
+        dense: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> QpResult:
+        """``dense``: only DAQP uses it (see ``DaqpQp.solve``); clarabel is sparse."""
         t0 = time.perf_counter()
         if not _all_finite(q, b, P_data, A_data):
             return QpResult(np.full(self.n, np.nan), "NonFinite", time.perf_counter() - t0, 0)
@@ -201,7 +203,7 @@ PersistentQp = ClarabelQp  # the name its callers knew
 
 
 def _all_finite(*arrays: np.ndarray | None) -> bool:
-    return all(a is None or np.all(np.isfinite(a)) for a in arrays)
+    return all(a is None or np.isfinite(a).all() for a in arrays)
 
 
 # ============================================================================ DAQP
@@ -251,6 +253,7 @@ class DaqpQp:
         self._in = _RowMap(self._A, self.n_eq, self.m)
         self._eq = _RowMap(self._A, 0, self.n_eq)
         self._P_perm = _symmetric_map(self._P)
+        self._upper = np.triu(np.ones((self.n, self.n), bool))  # for a dense P
         self._condense()
         self._iter_limit = int(iter_limit)
         m_in = self.m - self.n_eq
@@ -272,15 +275,24 @@ class DaqpQp:
         b: np.ndarray,
         P_data: np.ndarray | None = None,
         A_data: np.ndarray | None = None,
+        dense: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> QpResult:
+        """``dense``: (P, A) as dense arrays holding the same numbers as ``P_data`` and
+        ``A_data`` (both given; P's upper triangle is read, as in the sparse form), for a
+        problem without equality rows whose numbers change on every solve (the lateral
+        MPC): DAQP takes them as they are instead of scattering the data into sparse
+        matrices and back. Same H and rows as the sparse route, entry for entry."""
         t0 = time.perf_counter()
         if not _all_finite(q, b, P_data, A_data):
             return QpResult(np.full(self.n, np.nan), "NonFinite", time.perf_counter() - t0, 0,
                             self.solver)  # fmt: skip
-        self._load(P_data, A_data)
+        if dense is None or self.n_eq:
+            self._load(P_data, A_data)
+            self._matrices()  # first: the vectors use the new matrices
+        else:
+            self._load_dense(P_data, A_data, *dense)
         q, b = np.asarray(q, float), np.asarray(b, float)
         shift = self._S @ b[: self.n_eq] if self.n_eq else None
-        self._matrices()  # first: the vectors use the new matrices
         f, b_c = self._vectors(q, b, shift)
         flag, u, iters, lam = self._daqp(f, b_c)
         if flag < 0 and self._warm:  # a stale active set can be inconsistent: cold start
@@ -293,8 +305,11 @@ class DaqpQp:
         active_in = lam != 0.0
         self._sense[:] = np.where(active_in, _DAQP_ACTIVE, 0)
         self._warm = True
-        x = u if shift is None else self._T @ u + shift
-        active = np.r_[np.ones(self.n_eq, bool), active_in]
+        if shift is None:
+            x, active = u, active_in
+        else:
+            x = self._T @ u + shift
+            active = np.concatenate([np.ones(self.n_eq, bool), active_in])
         return QpResult(x, _DAQP_STATUS.get(flag, "Solved"), time.perf_counter() - t0, iters,
                         self.solver, active)  # fmt: skip
 
@@ -314,6 +329,19 @@ class DaqpQp:
             if changed:
                 self._condense()
             self._Ac = None
+
+    def _load_dense(
+        self, P_data: np.ndarray, A_data: np.ndarray, P: np.ndarray, A: np.ndarray
+    ) -> None:
+        """``_load`` + ``_matrices`` for dense (P, A) without equality rows. The sparse
+        route's ``toarray`` writes 0 + x into every entry (so -0.0 becomes +0.0): the same
+        here, so DAQP sees bit for bit the same H and rows."""
+        self._P_data = np.array(P_data, dtype=float)  # for the clarabel fallback
+        self._A_data = np.array(A_data, dtype=float)
+        self._H = np.where(self._upper, P, P.T) + 0.0  # symmetric, from the upper triangle
+        A_c = A + 0.0
+        self._used = used = (A_c != 0.0).any(axis=1)
+        self._Ac = A_c if used.all() else np.ascontiguousarray(A_c[used])
 
     def _condense(self) -> None:
         """T and S of x = T u + S b_eq from the equality rows' numbers."""
@@ -361,6 +389,12 @@ class DaqpQp:
         started from ``self._sense`` if ``self._warm``. One setup + solve per call:
         DAQP's own in-place update of A costs more than a fresh setup here."""
         used = self._used
+        if used.all():  # no row switched off (the lateral MPC): no gathers
+            sense = self._sense.copy() if self._warm else np.zeros(used.size, np.int32)
+            u, _, flag, info = daqp.solve(self._H, f, self._Ac, upper, self._blower, sense,
+                                          iter_limit=self._iter_limit)  # fmt: skip
+            lam = np.asarray(info["lam"], float)
+            return int(flag), np.asarray(u, float), int(info["iterations"]), lam
         lam = np.zeros(used.size)
         if np.any(upper[~used] < 0.0):  # a switched-off row that cannot hold: 0 <= b < 0
             return -1, np.full(self._H.shape[0], np.nan), 0, lam

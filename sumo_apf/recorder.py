@@ -22,20 +22,55 @@ import pyarrow as pa
 pa.set_memory_pool(pa.system_memory_pool())
 
 _INITIAL_CAPACITY = 4096
+_PENDING_ROWS = 1024  # rows held as tuples before they are written into the columns
 
 
 class ColumnLog:
-    """Named columns of equal length; ``dtype`` object for strings."""
+    """Named columns of equal length; ``dtype`` object for strings.
+
+    ``append_row`` (the per-tick path) keeps a row as a tuple and writes a batch of them
+    into the columns at once: one slice store per column and batch instead of one store
+    per value and row.
+    """
 
     def __init__(self, columns: dict[str, Any]) -> None:
         self._dtypes = dict(columns)
         self._data = {name: np.empty(_INITIAL_CAPACITY, dtype=dt) for name, dt in columns.items()}
         self._n = 0
+        self._pending: list[tuple] = []
 
     def __len__(self) -> int:
-        return self._n
+        return self._n + len(self._pending)
+
+    def check_order(self, names: tuple[str, ...]) -> None:
+        """Refuse a row layout that is not this log's columns, in order."""
+        if tuple(names) != tuple(self._data):
+            raise ValueError(f"row columns {names} differ from the log's {tuple(self._data)}")
+
+    def append_row(self, values: tuple) -> None:
+        """One row as a tuple in the columns' order (see ``check_order``)."""
+        pending = self._pending
+        pending.append(values)
+        if len(pending) >= _PENDING_ROWS:
+            self._flush()
+
+    def _flush(self) -> None:
+        rows = self._pending
+        if not rows:
+            return
+        n = len(rows)
+        self._reserve_columns(n)
+        i = self._n
+        for arr, values in zip(self._data.values(), zip(*rows, strict=True), strict=True):
+            arr[i : i + n] = values
+        self._n += n
+        rows.clear()
 
     def _reserve(self, extra: int) -> None:
+        self._flush()  # rows keep their order
+        self._reserve_columns(extra)
+
+    def _reserve_columns(self, extra: int) -> None:
         capacity = len(next(iter(self._data.values())))
         if self._n + extra <= capacity:
             return
@@ -64,9 +99,11 @@ class ColumnLog:
         self._n += n
 
     def column(self, name: str) -> np.ndarray:
+        self._flush()
         return self._data[name][: self._n]
 
     def frame(self) -> pd.DataFrame:
+        self._flush()
         cols = {}
         for name, arr in self._data.items():
             values = arr[: self._n]

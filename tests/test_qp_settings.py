@@ -238,3 +238,38 @@ def test_speed_planners_agree_on_both_solvers(gap):
     ]
     assert all(p.ok for p in plans)
     np.testing.assert_allclose(plans[0].v, plans[1].v, atol=SPEED_TOLERANCE)
+
+
+def _dense(pattern: sp.csc_matrix, data: np.ndarray) -> np.ndarray:
+    M = pattern.copy()
+    M.data = data.copy()
+    return M.toarray()
+
+
+def test_daqp_dense_route_is_the_sparse_route_bit_for_bit():
+    """The lateral MPC hands DAQP its dense H and A (``dense=``): the same answers as the
+    sparse route, every float equal, warm starts and the clarabel fallback included."""
+    P, A, n_eq, P_data, A_data, q, b = _load("LateralMpc")
+    assert n_eq == 0
+    sparse = DaqpQp(P, A, settings=TUNED["LateralMpc"]())
+    dense = DaqpQp(P, A, settings=TUNED["LateralMpc"]())
+    upper = sp.triu(P, format="csc")
+    upper.sort_indices()
+    for k in range(len(q)):
+        # the MPC's H is not bitwise symmetric: only the upper triangle counts
+        H = _dense(upper, P_data[k]) + np.tril(np.full(P.shape, 7.0), -1)
+        A_k = _dense(dense.A_pattern, A_data[k])
+        a = sparse.solve(q[k], b[k], P_data=P_data[k], A_data=A_data[k])
+        d = dense.solve(q[k], b[k], P_data=P_data[k], A_data=A_data[k], dense=(H, A_k))
+        assert (a.status, a.iterations, a.solver, a.fallback) == (
+            d.status, d.iterations, d.solver, d.fallback
+        ), k  # fmt: skip
+        np.testing.assert_array_equal(a.x, d.x)
+    # every bound -1 (the steering boxes then contradict each other): DAQP fails, and
+    # both routes hand the same problem to clarabel
+    b_bad = -np.ones_like(b[-1])
+    a = sparse.solve(q[-1], b_bad, P_data=P_data[-1], A_data=A_data[-1])
+    d = dense.solve(q[-1], b_bad, P_data=P_data[-1], A_data=A_data[-1], dense=(H, A_k))
+    assert a.fallback and d.fallback and a.solver == d.solver == "clarabel"
+    assert a.status == d.status == "PrimalInfeasible"
+    np.testing.assert_array_equal(a.x, d.x)

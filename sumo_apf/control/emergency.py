@@ -34,6 +34,10 @@ class EmergencyBrake:
         self.active = False
         self.activations = 0  # [-] times the layer took over
         self.events: list[dict] = []
+        # (traffic, path s, path d) -> (in-path mask, rear bumper s): both stay the same
+        # from one plan to the next, while the tracker ticks several times
+        self._plan_key: tuple | None = None
+        self._plan_parts: tuple[np.ndarray, np.ndarray] | None = None
 
     def required_decel(
         self, s: float, d: float, speed: float, traffic: Neighbours, path=None
@@ -44,19 +48,35 @@ class EmergencyBrake:
         if not len(traffic):
             return 0.0, math.inf, ""
         v = self.vehicle
-        p = self.params
-        d_there = d if path is None else np.interp(traffic.s, path[0], path[1])
-        in_path = np.abs(traffic.d - d_there) < 0.5 * (traffic.width + v.width) + p.lateral_margin
-        gap = traffic.s - 0.5 * traffic.length - (s + v.cg_to_front)
+        in_path, rear = self._in_path(d, traffic, path)
+        gap = rear - (s + v.cg_to_front)
         closing = speed - traffic.speed
         sel = in_path & (gap > -0.5 * v.length) & (closing > 0.0)
         if not np.any(sel):
             return 0.0, math.inf, ""
+        p = self.params
         room = np.maximum(gap[sel] - p.stop_gap, 0.01)
         a_req = closing[sel] ** 2 / (2.0 * room)
         ttc = np.maximum(gap[sel], 0.0) / closing[sel]
         k = int(np.argmax(a_req))
         return float(a_req[k]), float(np.min(ttc)), traffic.ids[int(np.flatnonzero(sel)[k])]
+
+    def _in_path(self, d: float, traffic: Neighbours, path) -> tuple[np.ndarray, np.ndarray]:
+        """(which vehicles overlap the ego's path, their rear bumpers' s [m])."""
+        key = self._plan_key
+        if (
+            path is not None
+            and key is not None
+            and (key[0] is traffic and key[1] is path[0] and key[2] is path[1])
+        ):
+            return self._plan_parts
+        reach = 0.5 * (traffic.width + self.vehicle.width) + self.params.lateral_margin
+        d_there = d if path is None else np.interp(traffic.s, path[0], path[1])
+        in_path = np.abs(traffic.d - d_there) < reach
+        parts = (in_path, traffic.s - 0.5 * traffic.length)
+        if path is not None:  # held (not copied): the objects are the key
+            self._plan_key, self._plan_parts = (traffic, path[0], path[1]), parts
+        return parts
 
     def update(
         self, t: float, s: float, d: float, speed: float, traffic: Neighbours, path=None

@@ -144,12 +144,14 @@ class LateralMpc:
         self._H[nc, nc] = 2.0 * params.slack_weight
         self._move_cost = 2.0 * params.r_steer_rate * np.eye(nc)  # the R sum Du^2 block of H
         rows = self._rows = _constraint_rows(n_out, nc)
+        self._row_slices = tuple(rows[k] for k in ("y_up", "y_down", "steer_up", "steer_down"))
         A = rows.matrix().toarray()
         self._A = A.copy()
         solver = (qp or QpParams()).solver
         self._qp = make_qp(solver, sp.csc_matrix(H), sp.csc_matrix(A), settings=solver_settings())
-        self._P_at = csc_entries(self._qp.P_pattern)
-        self._A_at = csc_entries(self._qp.A_pattern)
+        # flat positions in the dense H and A of the patterns' data (CSC order)
+        self._P_at = np.ravel_multi_index(csc_entries(self._qp.P_pattern), H.shape)
+        self._A_at = np.ravel_multi_index(csc_entries(self._qp.A_pattern), A.shape)
 
         # ---- the constant part of b: the Du boxes (the delta boxes are set every tick)
         self._b = np.zeros(rows.m)
@@ -163,16 +165,18 @@ class LateralMpc:
         psi_ref = np.asarray(problem.psi_ref, dtype=float)
         if y_ref.shape != (self.n_pred,) or psi_ref.shape != (self.n_pred,):
             return self._fallback(problem.steer, "BadShape", 0.0)
-        x0 = np.array([problem.vy, problem.heading, problem.yaw_rate, problem.lateral], dtype=float)
+        state = (problem.vy, problem.heading, problem.yaw_rate, problem.lateral)
+        ref = np.empty(2 * self.n_pred)  # interleaved [psi_1, Y_1, psi_2, ...]
+        ref[0::2], ref[1::2] = psi_ref, y_ref
         finite = (
-            np.isfinite(x0).all()
+            all(math.isfinite(v) for v in state)
             and math.isfinite(problem.speed)
             and math.isfinite(problem.steer)
-            and np.isfinite(y_ref).all()
-            and np.isfinite(psi_ref).all()
+            and np.isfinite(ref).all()
         )
         if not finite or math.isnan(problem.steer_limit):
             return self._fallback(problem.steer, "NonFinite", 0.0, problem.steer_limit)
+        x0 = np.array(state, dtype=float)
         prev = min(max(problem.steer, -self.vehicle.max_steer), self.vehicle.max_steer)
         # |delta_k| <= the tick's bound, or |u_{-1}| less k+1 rate steps if u_{-1} lies
         # beyond it (the bound fell with a rising speed): the box rows stay feasible.
@@ -180,17 +184,19 @@ class LateralMpc:
         bounds = np.maximum(limit, abs(prev) - self._rate_ramp)
 
         Ad, Bd = bicycle.euler_matrices(self.vehicle, problem.speed, self.dt, self.params)
-        ref = np.column_stack([psi_ref, y_ref]).ravel()
         P_data, A_data, q, b = self._fill(Ad, Bd, x0, prev, ref, bounds)
-        res = self._qp.solve(q, b, P_data=P_data, A_data=A_data)
+        # _fill left the dense H and A in self._H, self._A: DAQP takes them as they are
+        res = self._qp.solve(q, b, P_data=P_data, A_data=A_data, dense=(self._H, self._A))
         self.qp_fallbacks += res.fallback
-        if not res.ok and res.status != "NonFinite":
+        ok = res.ok
+        if not ok and res.status != "NonFinite":
             retry = self._default_solver(P_data, A_data).solve(q, b)
             res = QpResult(
                 retry.x, retry.status, res.solve_time + retry.solve_time,
                 res.iterations + retry.iterations, retry.solver, None, res.fallback,
             )  # fmt: skip
-        if not res.ok:
+            ok = res.ok
+        if not ok:
             return self._fallback(
                 problem.steer, res.status, res.solve_time, problem.steer_limit, res.iterations
             )
@@ -240,20 +246,21 @@ class LateralMpc:
         H = self._H
         H[:nc, :nc] = 2.0 * (weighted @ theta)
         H[:nc, :nc] += self._move_cost
-        rows, A = self._rows, self._A
-        A[rows["y_up"], :nc] = theta
-        A[rows["y_down"], :nc] = -theta
+        y_up, y_down, steer_up, steer_down = self._row_slices
+        A = self._A
+        A[y_up, :nc] = theta
+        A[y_down, :nc] = -theta
 
         q = np.zeros(nc + 1)
         q[:nc] = 2.0 * (weighted @ (c - ref))
         b = self._b.copy()
-        b[rows["y_up"]] = ref + self._tol - c
-        b[rows["y_down"]] = self._tol - ref + c
+        b[y_up] = ref + self._tol - c
+        b[y_down] = self._tol - ref + c
         if bounds is None:
             bounds = self.vehicle.max_steer
-        b[rows["steer_up"]] = bounds - prev  # prev + lower Du <= delta_max,k
-        b[rows["steer_down"]] = bounds + prev  # -(prev + lower Du) <= delta_max,k
-        return H[self._P_at], A[self._A_at], q, b
+        b[steer_up] = bounds - prev  # prev + lower Du <= delta_max,k
+        b[steer_down] = bounds + prev  # -(prev + lower Du) <= delta_max,k
+        return H.take(self._P_at), A.take(self._A_at), q, b
 
     def _default_solver(self, P_data: np.ndarray, A_data: np.ndarray) -> ClarabelQp:
         """A solver with clarabel's defaults built from this tick's data: clarabel
