@@ -19,6 +19,35 @@ from sumo_apf.geometry.refline import ReferenceLine
 MODES = ("keep", "change", "follow")
 
 
+class Gradient:
+    """``np.gradient(f, s)`` of several f on one grid s (1-D, >= 2 samples), the grid's
+    coefficients computed once: np.gradient's own arithmetic (second order inside, first
+    order at the ends; its scalar form where the spacing is exactly uniform), the same
+    floats (tests/test_geometry.py)."""
+
+    def __init__(self, s: np.ndarray) -> None:
+        dx = np.diff(s)
+        self._uniform = bool((dx == dx[0]).all())
+        self._first, self._last = (dx[0], dx[0]) if self._uniform else (dx[0], dx[-1])
+        if self._uniform:
+            self._twice = 2.0 * dx[0]
+        else:
+            dx1, dx2 = dx[0:-1], dx[1:]
+            self._a = -(dx2) / (dx1 * (dx1 + dx2))
+            self._b = (dx2 - dx1) / (dx1 * dx2)
+            self._c = dx1 / (dx2 * (dx1 + dx2))
+
+    def __call__(self, f: np.ndarray) -> np.ndarray:
+        out = np.empty_like(f, dtype=float)
+        if self._uniform:
+            out[1:-1] = (f[2:] - f[:-2]) / self._twice
+        else:
+            out[1:-1] = self._a * f[:-2] + self._b * f[1:-1] + self._c * f[2:]
+        out[0] = (f[1] - f[0]) / self._first
+        out[-1] = (f[-1] - f[-2]) / self._last
+        return out
+
+
 @dataclass(frozen=True)
 class PlanInfo:
     """What the planner did this cycle, for the logs."""
@@ -59,8 +88,9 @@ class ReferenceTrajectory:
         s = np.asarray(s, float)
         d = np.broadcast_to(np.asarray(d, float), s.shape).copy()
         x, y = line.to_cartesian(s, d)
-        dx, dy = np.gradient(x, s), np.gradient(y, s)
-        ddx, ddy = np.gradient(dx, s), np.gradient(dy, s)
+        gradient = Gradient(s)
+        dx, dy = gradient(x), gradient(y)
+        ddx, ddy = gradient(dx), gradient(dy)
         yaw = np.unwrap(np.arctan2(dy, dx))
         curvature = (dx * ddy - dy * ddx) / np.maximum(np.hypot(dx, dy), 1e-9) ** 3
         speed = np.broadcast_to(np.asarray(speed, float), s.shape).copy()

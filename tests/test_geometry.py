@@ -140,3 +140,39 @@ def test_short_noisy_straight_is_a_straight_line(length):
     s, d = line.to_frenet(0.5 * length, 0.2)
     assert float(s) == pytest.approx(0.5 * length, abs=1e-9)
     assert float(d) == pytest.approx(0.2, abs=1e-9)
+
+
+# ---------------------------------------------------- the planner's per-cycle fast paths
+
+
+def _curvy_line() -> ReferenceLine:
+    u = np.linspace(0.0, 300.0, 61)
+    return ReferenceLine(np.column_stack([u, 20.0 * np.sin(u / 40.0)]))
+
+
+@pytest.mark.parametrize(
+    "s",
+    [
+        np.arange(3.0, 163.0, 1.0),  # exactly uniform: np.gradient's scalar form
+        np.arange(0.1, 50.0, 0.7),  # arange's spacing, not exactly uniform
+        np.array([0.0, 2.0]),  # the two-sample grid of a route end
+        np.array([0.0, 0.5, 2.5, 2.6]),
+    ],
+)
+def test_gradient_is_np_gradient_bit_for_bit(s) -> None:
+    from sumo_apf.reference import Gradient
+
+    f = np.sin(s) * 7.0 + s**2
+    grad = Gradient(s)
+    np.testing.assert_array_equal(grad(f), np.gradient(f, s))
+    np.testing.assert_array_equal(grad(grad(f)), np.gradient(np.gradient(f, s), s))
+
+
+def test_to_cartesian_is_position_and_heading_bit_for_bit() -> None:
+    line = _curvy_line()
+    s = np.concatenate([[-5.0, 0.0], np.arange(0.3, line.length, 0.9), [line.length, 1e4]])
+    d = np.linspace(-3.0, 3.0, s.size)
+    c, theta = line.position(s), line.heading(s)
+    x, y = line.to_cartesian(s, d)
+    np.testing.assert_array_equal(x, c[:, 0] - d * np.sin(theta))
+    np.testing.assert_array_equal(y, c[:, 1] + d * np.cos(theta))

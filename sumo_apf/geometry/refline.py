@@ -98,6 +98,17 @@ class _PiecewiseCubic:
             return (3.0 * c3 * t + 2.0 * c2) * t + c1
         return 6.0 * c3 * t + 2.0 * c2
 
+    def position_tangent(self, u) -> tuple[np.ndarray, np.ndarray]:
+        """Position and first derivative at u: ``all``'s one search and gather, without
+        the second derivative (``__call__``'s arithmetic)."""
+        i = np.searchsorted(self._interior, u, side="right")
+        t = (np.asarray(u) - self.breaks[i])[..., None]
+        g = self._table[i]
+        c3, c2, c1 = g[..., 0, :], g[..., 1, :], g[..., 2, :]
+        return ((c3 * t + c2) * t + c1) * t + g[..., 3, :], (
+            g[..., 4, :] * t + g[..., 5, :]
+        ) * t + c1
+
     def all(self, u) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Position, first and second derivative at u (``__call__``'s arithmetic)."""
         i = np.searchsorted(self._interior, u, side="right")
@@ -275,8 +286,9 @@ class ReferenceLine:
         self, s: np.ndarray | float, d: np.ndarray | float
     ) -> tuple[np.ndarray, np.ndarray]:
         """[m] world (x, y) of Frenet (s, d) (eqs 2-3)."""
-        c = self.position(s)
-        theta = self.heading(s)
+        # position(s) and heading(s) from one piece search (the same floats)
+        c, t = self._curve.position_tangent(np.clip(s, 0.0, self.length))
+        theta = np.arctan2(t[..., 1], t[..., 0])
         return c[..., 0] - d * np.sin(theta), c[..., 1] + d * np.cos(theta)
 
     def to_frenet(
