@@ -81,15 +81,16 @@ def euler_matrices(
     cf, cr = vehicle.cornering_stiffness_front, vehicle.cornering_stiffness_rear
     h = dt
     coupling = lr * cr - lf * cf
+    # one flat list per matrix, reshaped: a nested list costs numpy a pass per row
     Ad = np.array(
         [
-            [1.0 - h * (cf + cr) / (m * u), 0.0, h * (coupling / (m * u) - u), 0.0],
-            [0.0, 1.0, h, 0.0],
-            [h * coupling / (iz * u), 0.0, 1.0 - h * (lf * lf * cf + lr * lr * cr) / (iz * u), 0.0],
-            [h, h * u, 0.0, 1.0],
+            1.0 - h * (cf + cr) / (m * u), 0.0, h * (coupling / (m * u) - u), 0.0,
+            0.0, 1.0, h, 0.0,
+            h * coupling / (iz * u), 0.0, 1.0 - h * (lf * lf * cf + lr * lr * cr) / (iz * u), 0.0,
+            h, h * u, 0.0, 1.0,
         ]
-    )
-    Bd = np.array([[h * cf / m], [0.0], [h * lf * cf / iz], [0.0]])
+    ).reshape(4, 4)  # fmt: skip
+    Bd = np.array([h * cf / m, 0.0, h * lf * cf / iz, 0.0]).reshape(4, 1)
     return Ad, Bd
 
 

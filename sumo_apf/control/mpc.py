@@ -44,7 +44,7 @@ from sumo_apf.control.bicycle import IDX_PSI, IDX_Y
 from sumo_apf.prediction import held_input_map, matrix_powers
 from sumo_apf.qp import ClarabelQp, QpResult, RowBlocks, csc_entries, default_settings, make_qp
 
-_OUTPUTS = [IDX_PSI, IDX_Y]  # rows of C: the outputs [psi, Y] of the state
+_OUTPUTS = np.array([IDX_PSI, IDX_Y])  # rows of C: the outputs [psi, Y] of the state
 
 
 # [-] clarabel's gap and feasibility tolerances for the MPC (its default: 1e-8)
