@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import time
 from dataclasses import dataclass, field
 from types import ModuleType
 
@@ -27,7 +26,7 @@ import pandas as pd
 from sumo_apf import metrics
 from sumo_apf.config import SimConfig, periods_in_plant_steps
 from sumo_apf.control.longitudinal import PreviewPi
-from sumo_apf.drivers import FrenetTrack, PlannedEgo, SumoEgo
+from sumo_apf.drivers import FrenetTrack, PlannedEgo, StageClock, SumoEgo
 from sumo_apf.errors import SimulationError
 from sumo_apf.geometry.footprint import corners, overlaps
 from sumo_apf.outcome import FAILURE_ENDINGS, OutcomeMonitor
@@ -67,7 +66,7 @@ _REAR_END_OFFSET = 1.5  # [m] a contact from behind within this lateral offset i
 # a handful of ticks (and a route under ~11 m cannot even be fitted with a spline).
 _MIN_ROUTE_AHEAD = 20.0
 _FIRST_EDGE_MARGIN = 30.0  # [m] the first projection searches the first edge and this
-STAGES = ("ego", "sumo_io", "perception", "logging", "contacts", "perceived")
+STAGES = ("ego", "sumo_io", "perception", "logging", "contacts")
 
 
 @dataclass(frozen=True)
@@ -221,7 +220,8 @@ class ControlledVehicle:
         self.sumo_contacts = CollisionTracker()  # SUMO's own reports
         self.teleports: list[dict] = []
         self.removed: list[dict] = []  # perceived vehicles gone without arriving/teleporting
-        self.stage = dict.fromkeys(STAGES, 0.0)  # [s] wall-clock sums of the stages
+        self.clock = StageClock(*STAGES)  # [s] wall-clock sums of the loop's stages
+        self.perceived = 0  # vehicles perceived, summed over SUMO steps
         self.ticks = 0
         self.pose = pose
         self.s, self.d = self.frenet(pose.x, pose.y)
@@ -251,13 +251,13 @@ class ControlledVehicle:
 
     def control(self) -> None:
         """Drive over the coming SUMO step and write the pose back (before the step)."""
-        c0 = time.perf_counter()
+        clock = self.clock
+        clock.start()
         seen = planner_view(self.sensing, self.api.simulation.getTime(), self.pose, self.traffic)
         self.ego.advance(seen.on_corridor(), self.signals)
-        c1 = time.perf_counter()
+        clock.lap("ego")
         self.ego.write_back(self.bridge)
-        self.stage["ego"] += c1 - c0
-        self.stage["sumo_io"] += time.perf_counter() - c1
+        clock.lap("sumo_io")
 
     def observe(self, step: StepView) -> str | None:
         """Read the vehicle's world after a SUMO step; the reason it ends, or None."""
@@ -267,19 +267,20 @@ class ControlledVehicle:
         self.teleports.extend({"t": t, "id": v} for v in step.teleported)
         if self.vid not in step.present:
             return self._why_gone(step)
-        c3 = time.perf_counter()
+        clock = self.clock
+        clock.start()
         self.ego.observe(self.bridge, t)
         self.pose = pose = self.ego.pose
-        c4 = time.perf_counter()
+        clock.lap("sumo_io")
         perceived = self.traffic.ids
         route = self.route
         self.s, self.d = s, d = self.frenet(pose.x, pose.y)
         self.traffic = self.bridge.neighbours(route.line, route.layout, route.corridor, s)
         self.signals = self.bridge.next_signals(s + self._front, self.cfg.ego.perception_range)
         self.passed.update(t, s + self._front, self.signals)
-        c5 = time.perf_counter()
+        clock.lap("perception")
         self._log_traffic(t)
-        c6 = time.perf_counter()
+        clock.lap("logging")
         check_contacts(t, pose, s, d, self.ego.mode, self.traffic, self.cfg, self.contacts)
         self.sumo_contacts.update(t, {
             _other(c, self.vid): {"type": c.type} for c in step.collisions
@@ -289,13 +290,8 @@ class ControlledVehicle:
         if gone:
             accounted = step.present | step.arrived | set(step.teleported)
             self.removed.extend({"t": t, "id": v} for v in sorted(gone - accounted))
-        c7 = time.perf_counter()
-        stage = self.stage
-        stage["sumo_io"] += c4 - c3
-        stage["perception"] += c5 - c4
-        stage["logging"] += c6 - c5
-        stage["contacts"] += c7 - c6
-        stage["perceived"] += len(self.traffic)
+        clock.lap("contacts")
+        self.perceived += len(self.traffic)
         failed = self.outcome.update(t, pose.x, pose.y, s, *self._road_state())
         if failed is not None:
             return failed
@@ -359,7 +355,8 @@ class ControlledVehicle:
         x, y = self.trajectory.column("x"), self.trajectory.column("y")
         solve = self.trajectory.column("mpc_solve_time")
         return VehicleResult(
-            self.vid, self.cfg, self.info, figures, traj, traffic, dict(self.stage),
+            self.vid, self.cfg, self.info, figures, traj, traffic,
+            {**self.clock.totals, "perceived": float(self.perceived)},
             dict(self.ego.timing), self.ticks, len(self.trajectory),
             float(np.nansum(solve)) if len(solve) else 0.0,
             float(t[-1] - t[0]) if len(t) > 1 else 0.0,
