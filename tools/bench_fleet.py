@@ -4,9 +4,10 @@ Drives every road vehicle of the dense curve (penetration 1.0) through the publi
 API (``sumo_apf.Fleet`` on libsumo), timing each SUMO step (simulationStep + fleet.step)
 and counting the vehicles driven in it, so one run sweeps from 1 vehicle up to the ~60
 the road holds. Prints, per band around 1, 10, 30 and 50 driven vehicles: median wall
-time per SUMO step and per driven vehicle, and the real-time factor of one core; and the
-process's resident memory over the run (flat: no growth per vehicle taken over and
-released).
+time per SUMO step and per driven vehicle, and the real-time factor of one core (steps in
+which a vehicle is taken over or released are left out: they build or retire a stack);
+and the process's resident memory every 200 steps (with a lower --penetration and a long
+--end vehicles come and go: it should stay flat once the road is full).
 
     python tools/bench_fleet.py [--end 240] [--repeats 1] [--json FILE]
 """
@@ -28,7 +29,7 @@ ROOT = Path(__file__).resolve().parent.parent
 BANDS = (1, 10, 30, 50)  # driven vehicles: a step counts for a band within +-15 % (+-1)
 
 
-def measure(end: float, seed: int) -> dict:
+def measure(end: float, seed: int, share: float) -> dict:
     import libsumo
     from sumolib import checkBinary
 
@@ -40,18 +41,22 @@ def measure(end: float, seed: int) -> dict:
     try:
         out = tempfile.mkdtemp(prefix="bench-fleet-")
         fleet = sumo_apf.Fleet(libsumo, ROOT / "networks" / "curve.net.xml",
-                               sumo_apf.Selection(penetration=1.0, seed=seed),
+                               sumo_apf.Selection(penetration=share, seed=seed),
                                out_dir=out)  # fmt: skip
         step = libsumo.simulation.getDeltaT()
         counts, walls, rss = [], [], []
         process = psutil.Process()
         while libsumo.simulation.getTime() < end - 1e-9:
+            before = (len(fleet.vehicles), len(fleet.finished))
             c0 = time.perf_counter()
             libsumo.simulationStep()
             fleet.step()
-            walls.append(time.perf_counter() - c0)
-            counts.append(len(fleet.active))
-            if len(walls) % 200 == 0:
+            wall = time.perf_counter() - c0
+            # a step with a take-over or release also builds or retires a stack: not a tick
+            if (len(fleet.vehicles), len(fleet.finished)) == before:
+                walls.append(wall)
+                counts.append(len(fleet.active))
+            if int(round(libsumo.simulation.getTime() / step)) % 200 == 0:
                 rss.append(process.memory_info().rss / 2**20)
         summary = fleet.close()
         shutil.rmtree(out)
@@ -83,11 +88,14 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--end", type=float, default=240.0, help="simulated seconds (default 240)")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--penetration", type=float, default=1.0,
+                    help="share driven (default 1: every road vehicle); with a long --end "
+                    "and a lower share, vehicles come and go: the memory check")
     ap.add_argument("--json", help="also write the figures here")
     args = ap.parse_args(argv)
-    result = measure(args.end, args.seed)
+    result = measure(args.end, args.seed, args.penetration)
     rows = bands(result)
-    print(f"dense curve, every road vehicle driven, {result['controlled']} vehicles over "
+    print(f"dense curve, penetration {args.penetration:g}, {result['controlled']} vehicles over "
           f"{args.end:g} s, SUMO step {1e3 * result['step_s']:.0f} ms")  # fmt: skip
     print(f"{'driven':>7} {'steps':>6} {'ms/step':>8} {'ms/veh':>7} {'RTF':>6}")
     for r in rows:
