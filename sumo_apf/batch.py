@@ -60,6 +60,7 @@ METRICS = (
     "perception_missed_detections", "controlled_vehicles", "vehicles_failed",
     "network_mean_speed_mps", "network_time_loss_per_km_s", "network_throughput_vph",
     "sumo_ssm_min_ttc_s", "sumo_ssm_conflicts", "sumo_ssm_short_ttc_conflicts",
+    "network_collisions",
 )  # fmt: skip
 STATUSES = ("complete", "failed", "timeout")
 RUNS_FILE = "runs.parquet"

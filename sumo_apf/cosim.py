@@ -375,12 +375,31 @@ def _fleet_summary(fleet: Fleet, head: dict, wall: float) -> dict:
         "collisions": len(pairs), "collision_events": pairs,
         "sumo_collisions": len(fleet.network_collisions.events),
         "sumo_collision_events": fleet.network_collisions.events,
+        "network_collisions": network_collisions(pairs, fleet.network_collisions.events,
+                                                 vehicles),  # fmt: skip
         "teleports": len(fleet.teleports), "teleport_events": fleet.teleports,
         "wall_time_s": wall,
         "real_time_factor": duration / wall if wall > 0 else 0.0,
         "vehicles": vehicles,
         "config": fleet.setup.config.to_dict(),
     }  # fmt: skip
+
+
+def network_collisions(pairs: list[dict], sumo_events: list[dict], vehicles: list[dict]) -> int:
+    """Collisions anywhere in the network: our footprint check's for every pair with a
+    controlled vehicle, SUMO's own for pairs of SUMO's vehicles. SUMO's check is by lane
+    (no sublane model): a controlled car half-way through a lane change is on one lane for
+    SUMO, which reports a car it passes in the other as a collision (seen: a truck and a
+    car 1.9 m apart laterally); its reports that involve a controlled vehicle are left to
+    our own check of that pair."""
+    windows = [(v["id"], v["taken_over_s"], v["released_s"]) for v in vehicles]
+
+    def controlled(vid: str, t: float) -> bool:
+        return any(i == vid and a - 1e-9 <= t <= b + 1e-9 for i, a, b in windows)
+
+    sumo_only = [e for e in sumo_events
+                 if not (controlled(e["collider"], e["t"]) or controlled(e["victim"], e["t"]))]
+    return len(pairs) + len(sumo_only)
 
 
 def _vehicle_entry(c: Controlled) -> dict:

@@ -165,13 +165,17 @@ def batch_table(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
     return result.set_index(by) if by else result
 
 
+_NET_COLLISIONS = "network_collisions"
+
+
 def network_figures(ok: pd.DataFrame) -> dict:
-    """A penetration study's whole-network figures of the complete runs ``ok``: SUMO's
-    collisions among any vehicles (a run with one counts, Wilson 95 %), SUMO's SSM
+    """A penetration study's whole-network figures of the complete runs ``ok``: the
+    collisions among any vehicles (``network_collisions``: ours for pairs with a driven
+    vehicle, SUMO's for its own; a run with one counts, Wilson 95 %), SUMO's SSM
     minimum TTC over every vehicle (quantiles over runs; NaN when the study ran without
     ``ssm``), its conflicts below 1.5 s per run, and the space-mean speed of all trips."""
     n = len(ok)
-    hit = int((pd.to_numeric(ok["sumo_collisions"]) > 0).sum()) if n else 0
+    hit = int((pd.to_numeric(ok[_NET_COLLISIONS]) > 0).sum()) if n else 0
     lo, hi = wilson(hit, n)
     ssm = pd.to_numeric(ok.get("sumo_ssm_min_ttc_s", pd.Series(dtype=float))).to_numpy(float)
     ssm = ssm[np.isfinite(ssm)]
@@ -242,7 +246,7 @@ def paired_penetration(table: pd.DataFrame) -> pd.DataFrame:
     ssm = pd.to_numeric(ok["sumo_ssm_min_ttc_s"]).to_numpy(dtype=float)
     ok["ssm_clip"] = np.clip(np.where(np.isnan(ssm), np.inf, ssm), 0.0, TTC_CLIP)
     ok["kmh"] = 3.6 * pd.to_numeric(ok["network_mean_speed_mps"])
-    ok["net_collided"] = (pd.to_numeric(ok["sumo_collisions"]) > 0).astype(float)
+    ok["net_collided"] = (pd.to_numeric(ok[_NET_COLLISIONS]) > 0).astype(float)
     wide = ok.pivot_table(index=keys, columns="penetration",
                           values=["ssm_clip", "kmh", "net_collided"], aggfunc="first")  # fmt: skip
     levels = sorted(ok["penetration"].unique())

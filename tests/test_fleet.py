@@ -190,3 +190,18 @@ def test_plot_draws_one_driven_vehicle_of_a_share_run(dense_share, tmp_path):
     assert one["config"]["vehicle"]["length"] == summary["vehicles"][0]["ego_vehicle"]["length_m"]
     paths = plot_runs([out], tmp_path / "fig", vehicle=vid)
     assert all(p.stat().st_size > 10_000 for p in paths)
+
+
+def test_network_collisions_take_ours_for_driven_vehicles_and_sumos_for_its_own():
+    from sumo_apf.cosim import network_collisions
+
+    vehicles = [{"id": "a", "taken_over_s": 10.0, "released_s": 50.0}]
+    pairs = [{"t": 20.0, "vehicles": ["a", "b"], "at_fault": ["a"]}]
+    sumo = [
+        {"t": 20.0, "collider": "b", "victim": "a"},  # the pair above, seen by lane: ours
+        {"t": 30.0, "collider": "c", "victim": "a"},  # lane-based only: our check saw none
+        {"t": 30.0, "collider": "c", "victim": "d"},  # two SUMO vehicles: SUMO's
+        {"t": 60.0, "collider": "a", "victim": "e"},  # a was given back at 50 s: SUMO's
+    ]
+    assert network_collisions(pairs, sumo, vehicles) == 1 + 2
+    assert network_collisions([], [], []) == 0

@@ -75,11 +75,11 @@ def _penetration_table() -> pd.DataFrame:
     for seed, (ttc, speed, hit) in enumerate([(2.0, 20.0, 0), (2.0, 20.0, 0), (2.0, 20.0, 0)]):
         rows.append({"run_id": f"a{seed}", "seed": seed, "penetration": 0.0,
                      "status": "complete", "sumo_ssm_min_ttc_s": ttc,
-                     "network_mean_speed_mps": speed, "sumo_collisions": hit})  # fmt: skip
+                     "network_mean_speed_mps": speed, "network_collisions": hit})  # fmt: skip
         rows.append({"run_id": f"b{seed}", "seed": seed, "penetration": 0.5,
                      "status": "complete", "sumo_ssm_min_ttc_s": ttc + 1.0,
                      "network_mean_speed_mps": 18.0 if seed < 2 else 19.0,
-                     "sumo_collisions": int(seed == 0)})  # fmt: skip
+                     "network_collisions": int(seed == 0)})  # fmt: skip
     return pd.DataFrame(rows)
 
 
