@@ -388,10 +388,10 @@ def _fleet_summary(fleet: Fleet, head: dict, wall: float) -> dict:
 def network_collisions(pairs: list[dict], sumo_events: list[dict], vehicles: list[dict]) -> int:
     """Collisions anywhere in the network: our footprint check's for every pair with a
     controlled vehicle, SUMO's own for pairs of SUMO's vehicles. SUMO's check is by lane
-    (no sublane model): a controlled car half-way through a lane change is on one lane for
-    SUMO, which reports a car it passes in the other as a collision (seen: a truck and a
-    car 1.9 m apart laterally); its reports that involve a controlled vehicle are left to
-    our own check of that pair."""
+    (no sublane model): a controlled vehicle half-way through a lane change is on one lane
+    for SUMO, which reports a car in that lane overlapping it along the lane as a
+    collision (seen: a car 0.3-0.8 m to the side of a changing controlled truck's rear);
+    its reports that involve a controlled vehicle are left to our check of that pair."""
     windows = [(v["id"], v["taken_over_s"], v["released_s"]) for v in vehicles]
 
     def controlled(vid: str, t: float) -> bool:
