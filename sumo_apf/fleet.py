@@ -46,7 +46,8 @@ from sumo_apf.controlled import (
     VehicleResult,
 )
 from sumo_apf.errors import InputError, SimulationError
-from sumo_apf.recorder import ParquetAppender, write_json
+from sumo_apf.recorder import ParquetAppender, prepare_out_dir, write_json
+from sumo_apf.run_summary import fleet_summary
 from sumo_apf.sumo.network import read_net
 
 # SUMO vehicle classes a share or a vType selection may take over (a car's dynamics).
@@ -166,8 +167,6 @@ class Fleet:
         self.out_dir = Path(out_dir) if out_dir is not None else None
         self._logs: tuple[ParquetAppender, ParquetAppender] | None = None
         if self.out_dir is not None:
-            from sumo_apf.cosim import prepare_out_dir
-
             prepare_out_dir(self.out_dir)
             self._logs = (
                 ParquetAppender(self.out_dir / "trajectory.parquet", empty_trajectory()),
@@ -246,8 +245,6 @@ class Fleet:
     def close(self, why: str = "end of run", status: str = "complete", request=None) -> dict:
         """Release every vehicle still driven, write the run folder (with ``out_dir``):
         trajectory.parquet, traffic.parquet, then summary.json; returns the summary."""
-        from sumo_apf.cosim import fleet_summary
-
         self.release_all(why)
         summary = fleet_summary(self, status, why, request)
         if self._logs is not None:

@@ -17,6 +17,8 @@ import numpy as np
 import pandas as pd
 import pyarrow as pa
 
+from sumo_apf.errors import InputError
+
 # Arrow's own allocator keeps freed buffers for reuse: a batch worker writing parquet
 # for hundreds of runs grew ~4 MB per run with it, ~1 MB with the system allocator.
 pa.set_memory_pool(pa.system_memory_pool())
@@ -109,6 +111,20 @@ class ColumnLog:
             values = arr[: self._n]
             cols[name] = pd.Categorical(values) if arr.dtype == object else values
         return pd.DataFrame(cols)
+
+
+def prepare_out_dir(out_dir: Path) -> None:
+    """Create the run folder and drop a stale summary so the folder never looks complete."""
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        probe = out_dir / ".write-test"
+        probe.write_text("")
+        probe.unlink()
+        (out_dir / "summary.json").unlink(missing_ok=True)
+    except OSError as exc:
+        raise InputError(f"{out_dir}: output folder cannot be written ({exc.strerror})") from exc
+
+
 
 
 def _atomic(path: Path, write) -> None:

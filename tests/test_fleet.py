@@ -193,7 +193,7 @@ def test_plot_draws_one_driven_vehicle_of_a_share_run(dense_share, tmp_path):
 
 
 def test_network_collisions_take_ours_for_driven_vehicles_and_sumos_for_its_own():
-    from sumo_apf.cosim import network_collisions
+    from sumo_apf.run_summary import network_collisions
 
     vehicles = [{"id": "a", "taken_over_s": 10.0, "released_s": 50.0}]
     pairs = [{"t": 20.0, "vehicles": ["a", "b"], "at_fault": ["a"]}]
