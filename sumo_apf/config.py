@@ -206,6 +206,14 @@ class StrategyParams:
     passing_sides: str = "left,right"  # sides tried in order: "left", "right" or both
     leader_range: float = 150.0  # [m] vehicles ahead in the lane nearer than this are followed
     plan_length: float = 150.0  # [m] length of the reference handed to the tracker
+    # Gap acceptance for the target lane's follower (``planning/gap_acceptance.py``): it
+    # must be able to stay g_0 behind the ego braking at b after tau, the MOBIL / LC2013
+    # safe-gap criterion. b: a comfortable braking (MOBIL's b_safe ~4, SUMO's passenger
+    # decel 4.5 m/s^2 is its normal maximum); tau: SUMO's default driver tau; g_0: SUMO's
+    # default minGap.
+    follower_decel: float = 3.0  # [m/s^2] b
+    follower_reaction_time: float = 1.0  # [s] tau
+    follower_min_gap: float = 2.5  # [m] g_0
 
 
 @dataclass(frozen=True)
@@ -488,6 +496,7 @@ def _validate(cfg: SimConfig) -> None:
         "plant": ("kinematic_blend_low",),
         "ego": ("perception_range", "lane_keep_preview"),
         "emergency": ("trigger_decel", "release_decel", "stop_speed"),
+        "strategy": ("follower_decel",),
         "road": (
             "speed_limit_factor",
             "max_lateral_accel",

@@ -129,3 +129,36 @@ def test_a_committed_change_the_ego_has_left_is_replanned_from_where_it_is():
     assert ref.s[0] <= 112.0 <= ref.s[-1]
     # the new plan starts where the ego is, not on the path it left
     assert abs(ref.sample(112.0)["d"] - (path_d - 1.5)) < abs(ref.sample(112.0)["d"] - path_d)
+
+
+def test_follower_gap_criterion_physics():
+    """A follower must be able to brake at 3 m/s^2 after 1 s to the ego's speed and stay
+    2.5 m behind: 20 m behind at +15 m/s it cannot (needs 2.5 + 15 + 37.5 = 55 m); 60 m
+    behind at +5 m/s it can (needs 11.7 m, and still has it after 5 s of closing)."""
+    from sumo_apf.planning.gap_acceptance import followers_can_stay_behind, required_follower_gap
+
+    params = default_config().strategy
+    assert required_follower_gap(35.0, 20.0, params) == pytest.approx(55.0)
+    assert required_follower_gap(25.0, 20.0, params) == pytest.approx(2.5 + 5.0 + 25.0 / 6.0)
+    assert required_follower_gap(15.0, 20.0, params) == pytest.approx(2.5)  # slower: g_0
+    t = np.linspace(0.0, 5.0, 51)
+    ego_s, ego_v = 20.0 * t, np.full_like(t, 20.0)
+
+    def safe(behind, dv):  # follower's front ``behind`` m behind the ego's rear
+        rel_s = -(behind + 2.3 + 2.3)  # centres: ego cg_to_rear and half a 4.6 m car
+        return followers_can_stay_behind(t, ego_s, ego_v, 0, np.array([rel_s]),
+                                         np.array([20.0 + dv]), np.array([4.6]), 2.3, params)  # fmt: skip
+
+    assert not safe(20.0, 15.0)
+    assert safe(60.0, 5.0)
+
+
+def test_a_change_not_yet_across_is_abandoned_when_a_fast_follower_appears():
+    p = planner(layout((4.0, 4.0)))
+    ref = p.plan(ego_at(100.0, 0.0, 0), traffic(("to", 160.0, 0.0, 0, 0.0)))
+    assert ref.mode == "change" and p.change.target_lane == 1
+    # a car at +15 m/s appears 20 m behind in the target lane before the ego has crossed
+    fast = ("fast", 75.0, 4.0, 1, V + 15.0)
+    ref = p.plan(ego_at(102.0, 0.5, 0), traffic(("to", 160.0, 0.0, 0, 0.0), fast))
+    assert p.change is None and ref.mode == "follow"
+    assert ref.sample(130.0)["d"] == pytest.approx(0.0, abs=0.1)  # back to its lane

@@ -33,6 +33,7 @@ from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import EgoObservation, Neighbours
 from sumo_apf.planning.apf import HazardField, Obstacle
 from sumo_apf.planning.car_following import CarFollowingMpc
+from sumo_apf.planning.gap_acceptance import followers_can_stay_behind
 from sumo_apf.planning.gdm import GdmPath, plan_path
 from sumo_apf.planning.lane_change_speed import LaneChangeSpeedPlanner, OtherVehicles
 from sumo_apf.planning.road_hazards import change_length, is_lane_end, is_wall
@@ -151,7 +152,9 @@ class ApfPlanner:
         if self.settling is not None and ego.s >= self.settling.s[-1]:
             self.settling = None
         if self.change is not None:
-            return self._continue_change(ego, traffic)
+            ref = self._continue_change(ego, traffic)
+            if ref is not None:
+                return ref
 
         leader = self.leader(ego, traffic, self.lane)
         desired = self.road.speed.desired(ego.s, self.lane, self.cfg.ego.desired_speed)
@@ -318,14 +321,40 @@ class ApfPlanner:
             v_target = (
                 min(float(np.median(traffic.speed[sel][near])), v_max) if near.any() else None
             )
-        return self.lane_change_speed.plan(
+        speed = self.lane_change_speed.plan(
             ego.speed, ego.accel, path.s[:end] - ego.s, curvature, others, v_max,
             enter if let_pass else 0.0,
             (self.cfg.road.merge_time_headway, self.cfg.road.merge_standstill) if merge else None,
             v_target,
         )  # fmt: skip
+        if speed.ok and not self._followers_can_stay_behind(ego, traffic, sel, behind, path,
+                                                           target_lane, speed):  # fmt: skip
+            return dataclasses.replace(speed, ok=False, status="FollowerGap")
+        return speed
 
-    def _continue_change(self, ego: EgoObservation, traffic: Neighbours) -> ReferenceTrajectory:
+    def _followers_can_stay_behind(
+        self, ego, traffic, sel, behind, path: GdmPath, lane: int, speed: SpeedPlan
+    ) -> bool:
+        """The S_e rows hold only while the change lasts: each target-lane vehicle the
+        ego ends up ahead of must also be able to stay behind it afterwards with
+        comfortable braking (``planning/gap_acceptance.py``), from where the ego's
+        footprint enters the lane on."""
+        ahead_of = ~behind
+        if not ahead_of.any():
+            return True
+        enter = self._entry(ego.s, path, lane)
+        from_k = int(np.searchsorted(speed.s, enter)) if enter > 0.0 else 0
+        return followers_can_stay_behind(
+            speed.t, speed.s, speed.v, from_k, (traffic.s[sel] - ego.s)[ahead_of],
+            traffic.speed[sel][ahead_of], traffic.length[sel][ahead_of],
+            self.cfg.vehicle.cg_to_rear, self.cfg.strategy,
+        )  # fmt: skip
+
+    def _continue_change(
+        self, ego: EgoObservation, traffic: Neighbours
+    ) -> ReferenceTrajectory | None:
+        """The committed change's speed re-planned; None: the change is abandoned (the
+        gap closed before the ego crossed into the target lane) and the cycle plans anew."""
         change = self.change
         t0 = time.perf_counter()
         # while letting followers pass, the safety rows hold once the ego enters the lane
@@ -334,8 +363,15 @@ class ApfPlanner:
             ego, traffic, change.path, change.target_lane, change.let_pass, enter,
             merge=is_wall(change.target_id),
         )  # fmt: skip
+        if not speed.ok and ego.lane == change.from_lane:
+            # The gap closed before the ego crossed: go back to its lane (and, at a lane
+            # end, on to its wall) rather than cut in ahead of a follower that cannot
+            # stay behind (LC2013 aborts so too); the cycle may pick another gap.
+            self.change = None
+            return None
         if not speed.ok:
-            # The gap closed mid-change: keep the path, follow whoever is nearest ahead.
+            # The gap closed once the ego crossed: keep the path, follow whoever is nearest
+            # ahead.
             # The old lane's leader only while the ego's footprint is still in that lane
             # (a lane-end wall beside an ego that has crossed would hold it stopped).
             lanes = [change.target_lane]
