@@ -146,8 +146,8 @@ def test_follower_gap_criterion_physics():
 
     def safe(behind, dv):  # follower's front ``behind`` m behind the ego's rear
         rel_s = -(behind + 2.3 + 2.3)  # centres: ego cg_to_rear and half a 4.6 m car
-        return followers_can_stay_behind(t, ego_s, ego_v, 0, np.array([rel_s]),
-                                         np.array([20.0 + dv]), np.array([4.6]), 2.3, params)  # fmt: skip
+        follower = np.array([rel_s]), np.array([20.0 + dv]), np.array([4.6])
+        return followers_can_stay_behind(t, ego_s, ego_v, 0, *follower, 2.3, params)
 
     assert not safe(20.0, 15.0)
     assert safe(60.0, 5.0)
@@ -162,3 +162,23 @@ def test_a_change_not_yet_across_is_abandoned_when_a_fast_follower_appears():
     ref = p.plan(ego_at(102.0, 0.5, 0), traffic(("to", 160.0, 0.0, 0, 0.0), fast))
     assert p.change is None and ref.mode == "follow"
     assert ref.sample(130.0)["d"] == pytest.approx(0.0, abs=0.1)  # back to its lane
+
+
+@pytest.mark.parametrize(
+    "speed, merges", [(30.0, False), (12.0, True)], ids=["fast flow: wait", "slow flow: merge"]
+)
+def test_a_forced_merge_waits_at_the_wall_for_a_gap_the_follower_can_keep(speed, merges):
+    """Lane 0 stops serving the route at 300 m: its wall is the TO. Behind the ego (10 m/s)
+    in the target lane, two cars 50 m apart: it may let the first pass, but the second,
+    75 m behind at 30 m/s, could not stay behind it braking at 3 m/s^2 (it needs
+    2.5 + 20 + 67 m), so the ego follows the wall; at 12 m/s they can."""
+    from sumo_apf.planning.road_hazards import lane_end_walls
+
+    lay = LaneLayout([LaneSection(0.0, (4.0, 4.0), route_ends=(300.0, np.inf))])
+    p = planner(lay)
+    ego = ego_at(255.0, 0.0, 0, speed=10.0)
+    flow = traffic(("first", 230.0, 4.0, 1, speed), ("second", 180.0, 4.0, 1, speed))
+    cars = lane_end_walls(LINE, lay, ego.s, ego.speed, flow, p.cfg.road, 150.0)
+    ref = p.plan(ego, cars)
+    assert ref.target_id == "lane-end:0"
+    assert (ref.mode == "change") == merges
