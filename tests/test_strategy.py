@@ -170,8 +170,9 @@ def test_a_change_not_yet_across_is_abandoned_when_a_fast_follower_appears():
 def test_a_forced_merge_waits_at_the_wall_for_a_gap_the_follower_can_keep(speed, merges):
     """Lane 0 stops serving the route at 300 m: its wall is the TO. Behind the ego (10 m/s)
     in the target lane, two cars 50 m apart: it may let the first pass, but the second,
-    75 m behind at 30 m/s, could not stay behind it braking at 3 m/s^2 (it needs
-    2.5 + 20 + 67 m), so the ego follows the wall; at 12 m/s they can."""
+    75 m behind at 30 m/s, closes below the merge's S_e before the change is done, so the
+    ego follows the wall; at 12 m/s the gap holds. (The follower criterion of
+    ``gap_acceptance`` is not applied to forced merges yet: see ``_change_speed``.)"""
     from sumo_apf.planning.road_hazards import lane_end_walls
 
     lay = LaneLayout([LaneSection(0.0, (4.0, 4.0), route_ends=(300.0, np.inf))])

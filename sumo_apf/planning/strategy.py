@@ -3,11 +3,16 @@
 Each planning cycle:
 1. While a lane change is under way (change flag 1), keep the committed path and only
    re-plan the speed on it; the flag drops when the ego reaches the target lane's centre.
+   Not the paper's: if the gap closes before the ego's centre has crossed into the
+   target lane, the change is abandoned and the cycle plans anew from step 2 (not yet
+   for forced merges, see ``_change_speed``).
 2. Otherwise pick the target obstacle (TO): the nearest vehicle ahead in the ego's lane,
    within D_t, slower than the desired speed.
 3. For each allowed side whose lane exists along the manoeuvre, plan the lane-change
    path by GDM over the road + TO potential (TO static), then the speed on that path
-   with the target lane's vehicles as constraints. Feasible: commit (flag 1).
+   with the target lane's vehicles as constraints. Feasible, and (not the paper's;
+   not yet for forced merges) every target-lane vehicle the ego ends up ahead of can
+   stay behind it braking comfortably (``gap_acceptance.py``): commit (flag 1).
 4. No TO, or no feasible change: keep the lane, following the leader (car-following
    MPC) or cruising at the desired speed.
 
@@ -327,8 +332,17 @@ class ApfPlanner:
             (self.cfg.road.merge_time_headway, self.cfg.road.merge_standstill) if merge else None,
             v_target,
         )  # fmt: skip
-        if speed.ok and not self._followers_can_stay_behind(ego, traffic, sel, behind, path,
-                                                           target_lane, speed):  # fmt: skip
+        # Not for forced merges (yet): an ego that waits at its wall stops ~5 m before it,
+        # with no room left for a change path, and reaches the end of an acceleration lane
+        # far below the flow's speed, so it found no gap (SUMO's ramp: onramp.0 stood there
+        # for 350 s).
+        if (
+            speed.ok
+            and not merge
+            and not self._followers_can_stay_behind(
+                ego, traffic, sel, behind, path, target_lane, speed
+            )
+        ):
             return dataclasses.replace(speed, ok=False, status="FollowerGap")
         return speed
 
@@ -363,7 +377,7 @@ class ApfPlanner:
             ego, traffic, change.path, change.target_lane, change.let_pass, enter,
             merge=is_wall(change.target_id),
         )  # fmt: skip
-        if not speed.ok and ego.lane == change.from_lane:
+        if not speed.ok and ego.lane == change.from_lane and not is_wall(change.target_id):
             # The gap closed before the ego crossed: go back to its lane (and, at a lane
             # end, on to its wall) rather than cut in ahead of a follower that cannot
             # stay behind (LC2013 aborts so too); the cycle may pick another gap.
