@@ -173,7 +173,8 @@ def network_figures(ok: pd.DataFrame) -> dict:
     collisions among any vehicles (``network_collisions``: ours for pairs with a driven
     vehicle, SUMO's for its own; a run with one counts, Wilson 95 %), SUMO's SSM
     minimum TTC over every vehicle (quantiles over runs; NaN when the study ran without
-    ``ssm``), its conflicts below 1.5 s per run, and the space-mean speed of all trips."""
+    ``ssm``), its conflicts below TTC* (``metrics.ttc_threshold``, 3 s by default: the
+    summary's ``sumo_ssm_short_ttc_s``) per run, and the space-mean speed of all trips."""
     n = len(ok)
     hit = int((pd.to_numeric(ok[_NET_COLLISIONS]) > 0).sum()) if n else 0
     lo, hi = wilson(hit, n)
@@ -184,7 +185,7 @@ def network_figures(ok: pd.DataFrame) -> dict:
     return {
         "net_collision_rate": hit / n if n else np.nan, "net_collision_lo": lo,
         "net_collision_hi": hi, "ssm_min_ttc_q05": q[0], "ssm_min_ttc_q50": q[1],
-        "ssm_ttc_below_1.5s_per_run": float(short.mean()) if len(short) else np.nan,
+        "ssm_short_ttc_per_run": float(short.mean()) if len(short) else np.nan,
         "net_kmh": 3.6 * float(pd.to_numeric(ok["network_mean_speed_mps"]).mean())
         if n else np.nan,
     }  # fmt: skip

@@ -50,7 +50,7 @@ def _minmax(root: ET.Element, tag: str, pick) -> float:
 
 
 def read_ssm(path: Path, ttc_threshold: float | None = None,
-             short_ttc: float = 1.5) -> dict[str, float]:  # fmt: skip
+             short_ttc: float = 3.0) -> dict[str, float]:  # fmt: skip
     """SUMO's extremes over every conflict in its output, under sumo_ssm_* keys (NaN:
     none), and the number of conflicts whose minimum TTC fell below ``short_ttc`` [s].
     The keys are there even when SUMO wrote no file (no conflict at all)."""
