@@ -233,7 +233,9 @@ class Fleet:
 
     def release(self, vid: str, why: str = "released by the caller") -> None:
         """Give ``vid`` back to SUMO now (its logs and figures stay)."""
-        c = self.active[vid]
+        c = self.active.get(vid)
+        if c is None:
+            raise InputError(f"vehicle '{vid}' is not driven by this fleet")
         self._release(c, float(self.api.simulation.getTime()), why, True)
 
     def release_all(self, why: str) -> None:
