@@ -57,7 +57,8 @@ def measure(end: float, seed: int, share: float) -> dict:
                 walls.append(wall)
                 counts.append(len(fleet.active))
             if int(round(libsumo.simulation.getTime() / step)) % 200 == 0:
-                rss.append(process.memory_info().rss / 2**20)
+                rss.append((libsumo.simulation.getTime(), len(fleet.active),
+                            process.memory_info().rss / 2**20))
         summary = fleet.close()
         shutil.rmtree(out)
     finally:
@@ -106,7 +107,9 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{r['vehicles']:>7} {0:>6}  (never that many on the road)")
     rss = result["rss_mb"]
     if rss:
-        print(f"resident memory [MB]: first {rss[0]:.0f}, max {max(rss):.0f}, last {rss[-1]:.0f}")
+        every = max(1, len(rss) // 8)
+        print("resident memory [MB] (t [s], vehicles driven):", ", ".join(
+            f"{mb:.0f} ({t:.0f}, {n})" for t, n, mb in rss[::every]))  # fmt: skip
     if args.json:
         Path(args.json).write_text(json.dumps({"bands": rows, "rss_mb": rss}, indent=2))
     return 0
