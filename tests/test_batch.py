@@ -115,16 +115,18 @@ def test_ego_that_never_departs_fails_with_its_reason(tmp_path):
 
 
 def test_timeout_is_recorded_and_the_batch_goes_on(tmp_path):
-    # two long apf runs with a 1 s limit; the sumo run of 5 s finishes
+    # an apf run with a 2 s limit: its whole route (2.6 km, ~134 s simulated) takes ~6 s
+    # of wall clock here at ~22x real time, a margin of 3 (a 60 s end and a 4 s limit,
+    # as before, fitted once the tick got faster); the sumo run may or may not fit
     path = tmp_path / "t.toml"
-    path.write_text(f'[study]\nbase = "{STRAIGHT}"\nend = 60.0\n[sweep]\nseed = [1]\n'
+    path.write_text(f'[study]\nbase = "{STRAIGHT}"\nend = 600.0\n[sweep]\nseed = [1]\n'
                     'planner = ["apf", "sumo"]\n')  # fmt: skip
-    table = run_batch(load_study(path), tmp_path / "out", workers=1, timeout=4.0,
+    table = run_batch(load_study(path), tmp_path / "out", workers=1, timeout=2.0,
                       progress=False)  # fmt: skip
     by = dict(zip(table["planner"], table["status"], strict=True))
     assert by["apf"] == "timeout"
     assert "timeout" in table.loc[table["planner"] == "apf", "reason"].iloc[0]
-    assert by["sumo"] in ("complete", "timeout")  # a 60 s sumo run may or may not fit 4 s
+    assert by["sumo"] in ("complete", "timeout")  # SUMO alone may or may not fit 2 s
     assert (tmp_path / "out" / "runs.parquet").is_file()
 
 
