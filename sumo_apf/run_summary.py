@@ -79,6 +79,7 @@ def _single(fleet) -> bool:
 _SUMMED = ("tet_s", "tit_s2", "distance_m", "lane_changes", "solver_failures",
            "planner_fallbacks", "emergency_brakings", "red_lights_passed", "signals_passed",
            "junction_conflicts", "lane_change_episodes")  # fmt: skip
+_REAL_SUMS = ("tet_s", "tit_s2", "distance_m")
 _MINIMA = ("min_ttc_s", "min_ttc_2d_s", "min_thw_s", "min_gap_m")
 _MAXIMA = ("max_drac_mps2", "peak_lat_accel_mps2", "peak_long_jerk_mps3",
            "peak_lat_jerk_mps3", "peak_tracking_error_m", "peak_lane_offset_m")  # fmt: skip
@@ -89,7 +90,8 @@ def _totals(vehicles: list[dict]) -> dict:
     extremes, speeds and tracking errors weighted by each vehicle's controller ticks."""
     out: dict = {}
     for key in _SUMMED:
-        out[key] = sum(_num(v.get(key), 0.0) for v in vehicles)
+        total = sum(_num(v.get(key), 0.0) for v in vehicles)
+        out[key] = total if key in _REAL_SUMS else int(total)  # the counts stay counts
     for key in _MINIMA:
         out[key] = min((_num(v.get(key), math.inf) for v in vehicles), default=math.inf)
     for key in _MAXIMA:
