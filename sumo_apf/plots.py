@@ -410,7 +410,8 @@ def _title(runs: list[_Run], what: str) -> str:
 
 def _legend(ax, runs: list[_Run], colours: dict[str, str], extra=(), ego=True) -> None:
     """Colour = vehicle, line style = run (one entry per run when several are overlaid)."""
-    handles = [Line2D([], [], color=EGO_COLOUR, label="ego")] if ego else []
+    name = runs[0].summary.get("ego_id", "ego") if runs else "ego"  # a fleet's vehicle: its id
+    handles = [Line2D([], [], color=EGO_COLOUR, label=name)] if ego else []
     handles += list(extra)
     shown = list(dict.fromkeys(v for r in runs for v in r.others))
     handles += [Line2D([], [], color=colours[v], label=v) for v in shown]
