@@ -131,16 +131,18 @@ class SignalPasses:
 
 
 class CollisionTracker:
-    """Onsets of overlap per other vehicle: one event per contact, not per step."""
+    """Onsets of overlap per key (the other vehicle, or a pair): one event per contact,
+    not per step; ``key`` names the key in the events (None: left out)."""
 
-    def __init__(self) -> None:
-        self.active: set[str] = set()
+    def __init__(self, key: str | None = "other") -> None:
+        self.key = key
+        self.active: set = set()
         self.events: list[dict] = []
 
-    def update(self, t: float, touching: dict[str, dict]) -> None:
-        for vid, info in touching.items():
-            if vid not in self.active:
-                self.events.append({"t": t, "other": vid, **info})
+    def update(self, t: float, touching: dict) -> None:
+        for k, info in touching.items():
+            if k not in self.active:
+                self.events.append({"t": t, **({self.key: k} if self.key else {}), **info})
         self.active = set(touching)
 
 
@@ -218,7 +220,6 @@ class ControlledVehicle:
                                       check_control=setup.planner != "sumo")  # fmt: skip
         self.contacts = CollisionTracker()  # our footprint check, with fault
         self.sumo_contacts = CollisionTracker()  # SUMO's own reports
-        self.teleports: list[dict] = []
         self.removed: list[dict] = []  # perceived vehicles gone without arriving/teleporting
         self.clock = StageClock(*STAGES)  # [s] wall-clock sums of the loop's stages
         self.perceived = 0  # vehicles perceived, summed over SUMO steps
@@ -263,8 +264,6 @@ class ControlledVehicle:
         """Read the vehicle's world after a SUMO step; the reason it ends, or None."""
         t = step.t
         self.ticks += 1
-        # before the presence check: a teleport may be what took the vehicle out
-        self.teleports.extend({"t": t, "id": v} for v in step.teleported)
         if self.vid not in step.present:
             return self._why_gone(step)
         clock = self.clock

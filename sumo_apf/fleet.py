@@ -28,7 +28,7 @@ from __future__ import annotations
 import random
 import time
 import zlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 
@@ -40,6 +40,7 @@ from sumo_apf.controlled import (
     PLANNERS,
     TRAFFIC_COLUMNS,
     TRAJECTORY_COLUMNS,
+    CollisionTracker,
     ControlledVehicle,
     DriveSetup,
     StepView,
@@ -109,22 +110,6 @@ class Controlled:
     result: VehicleResult | None = None
 
 
-@dataclass
-class _NetworkCollisions:
-    """Onsets of SUMO's collision reports between any two vehicles (a pair counted once)."""
-
-    active: set = field(default_factory=set)
-    events: list = field(default_factory=list)
-
-    def update(self, t: float, collisions: tuple) -> None:
-        now = {tuple(sorted((c.collider, c.victim))): c for c in collisions}
-        for pair, c in now.items():
-            if pair not in self.active:
-                self.events.append({"t": t, "collider": c.collider, "victim": c.victim,
-                                    "type": c.type})  # fmt: skip
-        self.active = set(now)
-
-
 class Fleet:
     """The paper's stack on a selection of the vehicles of a running simulation."""
 
@@ -160,10 +145,10 @@ class Fleet:
         self.finished: list[Controlled] = []
         self.declined: list[dict] = []
         self._considered: set[str] = set()
-        self.network_collisions = _NetworkCollisions()
+        # SUMO's collision reports between any two vehicles, a pair counted once
+        self.sumo_collisions = CollisionTracker(key=None)
         self.teleports: list[dict] = []
         self.sumo_step_time = 0.0  # [s] wall clock in simulationStep, when the loop times it
-        self.steps = 0
         self.out_dir = Path(out_dir) if out_dir is not None else None
         self._logs: tuple[ParquetAppender, ParquetAppender] | None = None
         if self.out_dir is not None:
@@ -193,9 +178,12 @@ class Fleet:
     def observe(self) -> None:
         """What the last SUMO step did: releases and take-overs."""
         view = StepView.read(self.api)
-        self.steps += 1
         self.teleports.extend({"t": view.t, "id": v} for v in view.teleported)
-        self.network_collisions.update(view.t, view.collisions)
+        self.sumo_collisions.update(view.t, {
+            tuple(sorted((c.collider, c.victim))):
+            {"collider": c.collider, "victim": c.victim, "type": c.type}
+            for c in view.collisions
+        })  # fmt: skip
         for vid, c in list(self.active.items()):
             why = c.vehicle.observe(view)
             if why is not None:

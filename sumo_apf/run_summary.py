@@ -166,9 +166,9 @@ def _fleet_summary(fleet, head: dict, wall: float) -> dict:
         "not_departed": sorted(set(fleet.select.ids) - {c.vid for c in fleet.finished}),
         **_totals(vehicles),
         "collisions": len(pairs), "collision_events": pairs,
-        "sumo_collisions": len(fleet.network_collisions.events),
-        "sumo_collision_events": fleet.network_collisions.events,
-        "network_collisions": network_collisions(pairs, fleet.network_collisions.events,
+        "sumo_collisions": len(fleet.sumo_collisions.events),
+        "sumo_collision_events": fleet.sumo_collisions.events,
+        "network_collisions": network_collisions(pairs, fleet.sumo_collisions.events,
                                                  vehicles),  # fmt: skip
         "teleports": len(fleet.teleports), "teleport_events": fleet.teleports,
         "wall_time_s": wall,
