@@ -292,6 +292,10 @@ class RoadParams:
     # the end of a lane the route leaves stands this much earlier per further change needed
     lane_change_time: float = 5.0
     lane_end_margin: float = 1.0  # [m] the lane-end wall stands this far before the end (Apollo)
+    # [m] an ego with no gap yet stops this far before its lane-end wall: the room a change
+    # from standstill needs (two arcs of the car's tightest turn across a 3.2 m lane take
+    # 7.5 m, plus the path smoothing's spread); 3 m left it no path at all
+    lane_end_wait_room: float = 12.0
     # [-] share of vehicle.max_steer_rate a bend's entry may need at the planned speed
     steer_rate_share: float = 0.5
     # [-] the reference line bends at most this share of the car's tightest turn

@@ -563,13 +563,42 @@ def test_lc_bad_shapes_are_refused_without_raising(lc):
 
 
 def test_mode_switches_give_the_plans_of_fresh_planners():
-    """P and A are reloaded only when the mode changes: any sequence of follow and
-    cruise calls plans exactly what a new planner would for each call."""
+    """P and A are reloaded only when the mode changes: any sequence of follow, cruise
+    and approach calls plans exactly what a new planner would for each call."""
     calls = [dict(gap=None), dict(gap=40.0, v_lead=15.0), dict(gap=38.0, v_lead=15.0),
-             dict(gap=None), dict(gap=None), dict(gap=30.0, v_lead=12.0, a_lead=-1.0)]  # fmt: skip
+             dict(gap=None), dict(stop=90.0), dict(stop=85.0), dict(gap=None),
+             dict(gap=30.0, v_lead=12.0, a_lead=-1.0), dict(stop=80.0)]  # fmt: skip
+
+    def plan(mpc, kw):
+        if "stop" in kw:
+            return mpc.approach(20.0, 0.3, kw["stop"], 25.0)
+        return mpc.plan(20.0, 0.3, v_desired=25.0, **kw)
+
     persistent = CarFollowingMpc(PARAMS, EGO)
     for kw in calls:
-        kept = persistent.plan(20.0, 0.3, v_desired=25.0, **kw)
-        fresh = CarFollowingMpc(PARAMS, EGO).plan(20.0, 0.3, v_desired=25.0, **kw)
+        kept, fresh = plan(persistent, kw), plan(CarFollowingMpc(PARAMS, EGO), kw)
         assert kept.ok and fresh.ok
         np.testing.assert_allclose(kept.v, fresh.v, atol=1e-9)
+
+
+def test_approach_drives_on_towards_a_stop_and_halts_before_it(cf):
+    """An acceleration lane's end 150 m ahead, the flow beside at 25 m/s, the ego at
+    10 m/s. Approaching it (the target capped by a 1.5 m/s^2 stop 12 m before it, as the
+    strategy does) first speeds up towards the flow, then stops comfortably between the
+    hard ds_s and the 12 m it aimed for (following the end as a standing leader stops
+    d_0 = 5 m before it, braking at up to 3.6 m/s^2)."""
+    v, a, gap, rows = 10.0, 0.0, 150.0, []
+    for _ in range(round(40.0 / PLANNER_DT)):
+        target = min(25.0, math.sqrt(2.0 * 1.5 * max(gap - 12.0, 0.0)))
+        plan = cf.approach(v, a, gap, target)
+        assert plan.ok, plan.status
+        a = float(plan.a[0])
+        gap -= v * PLANNER_DT + 0.5 * a * PLANNER_DT**2
+        v = max(v + a * PLANNER_DT, 0.0)
+        rows.append((v, a, gap))
+    v_hist, a_hist, gap_hist = np.array(rows).T
+    assert a_hist[: round(2.0 / PLANNER_DT)].min() > 0.0  # it speeds up first
+    assert v_hist.max() > 15.0
+    assert v_hist[-1] < 0.05 and DS_S <= gap_hist[-1] <= 12.5
+    assert gap_hist.min() >= DS_S - 1e-6
+    assert a_hist.min() >= -2.5

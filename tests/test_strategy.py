@@ -173,8 +173,7 @@ def test_a_forced_merge_waits_at_the_wall_for_a_gap_the_follower_can_keep(speed,
     """Lane 0 stops serving the route at 300 m: its wall is the TO. Behind the ego (10 m/s)
     in the target lane, two cars 50 m apart: it may let the first pass, but the second,
     75 m behind at 30 m/s, closes below the merge's S_e before the change is done, so the
-    ego follows the wall; at 12 m/s the gap holds. (The follower criterion of
-    ``gap_acceptance`` is not applied to forced merges yet: see ``_change_speed``.)"""
+    ego follows the wall; at 12 m/s the gap holds."""
     from sumo_apf.planning.road_hazards import lane_end_walls
 
     lay = LaneLayout([LaneSection(0.0, (4.0, 4.0), route_ends=(300.0, np.inf))])
@@ -185,3 +184,42 @@ def test_a_forced_merge_waits_at_the_wall_for_a_gap_the_follower_can_keep(speed,
     ref = p.plan(ego, cars)
     assert ref.target_id == "lane-end:0"
     assert (ref.mode == "change") == merges
+
+
+@pytest.mark.parametrize("speed, gives_up", [(8.0, True), (25.0, False)])
+def test_a_forced_merge_is_given_up_only_while_the_ego_can_still_wait(speed, gives_up):
+    """A merge committed at 200 m into an empty lane (lane 0 ends at 300 m); at 205 m,
+    before the ego has crossed, a car appears 10 m behind in the target lane, 5 m/s
+    faster. At 8 m/s the ego could still stop 12 m (``road.lane_end_wait_room``) before
+    the end: it gives the merge up and re-plans one that lets the car pass. At 25 m/s it
+    could not (104 m of braking at 3 m/s^2, 94 m left): the committed merge goes on,
+    since waiting at the end without room for a change from standstill is for ever."""
+    from sumo_apf.planning.road_hazards import lane_end_walls
+
+    lay = LaneLayout([LaneSection(0.0, (4.0, 4.0), route_ends=(300.0, np.inf))])
+    p = planner(lay)
+    ego = ego_at(200.0, 0.0, 0, speed=8.0)
+    p.plan(ego, lane_end_walls(LINE, lay, ego.s, ego.speed, traffic(), p.cfg.road, 150.0))
+    first = p.change
+    assert first is not None and first.let_pass == ()
+    ego = ego_at(205.0, float(np.interp(205.0, first.path.s, first.path.d)), 0, speed=speed)
+    fast = traffic(("fast", 195.0, 4.0, 1, speed + 5.0))
+    ref = p.plan(ego, lane_end_walls(LINE, lay, ego.s, ego.speed, fast, p.cfg.road, 150.0))
+    assert ref.mode == "change"
+    assert (p.change is not first) == gives_up
+    assert p.change.let_pass == (("fast",) if gives_up else ())
+
+
+def test_no_gap_yet_the_ego_drives_on_along_its_ending_lane_at_the_flows_speed():
+    """Lane 0 ends at 400 m, the ego at 10 m/s at 300 m, and beside it a dense column
+    at 20 m/s with no gap it can take. It does not follow the end as a standing leader
+    (slowing towards it) but speeds up towards the flow: an acceleration lane's use."""
+    from sumo_apf.planning.road_hazards import lane_end_walls
+
+    lay = LaneLayout([LaneSection(0.0, (4.0, 4.0), route_ends=(400.0, np.inf))])
+    p = planner(lay)
+    ego = ego_at(300.0, 0.0, 0, speed=10.0)
+    column = traffic(*[(f"c{i}", 230.0 + 8.0 * i, 4.0, 1, 20.0) for i in range(21)])
+    ref = p.plan(ego, lane_end_walls(LINE, lay, ego.s, ego.speed, column, p.cfg.road, 150.0))
+    assert ref.mode == "follow" and ref.target_id == "lane-end:0"
+    assert ref.sample(340.0)["speed"] > 11.5  # from 10 m/s

@@ -40,7 +40,14 @@ class CarFollowingMpc:
 
     Cruise (no leader): a virtual leader at v_desired ("v_obs = v_max"), omega_Dd = 0
     and the clearance and gap rows switched off (A entries 0, b = 1): the MPC then
-    tracks v_desired with the same jerk cost and limits. A changes only between modes.
+    tracks v_desired with the same jerk cost and limits.
+
+    Approach (a stop point ahead that need not be reached, e.g. the end of an
+    acceleration lane the ego leaves once a gap opens): the safety rows to a standing
+    leader there stay hard and the cost tracks a target speed (omega_Dd = 0; the
+    clearance rows are envelopes that never bind), so the ego keeps going until the
+    rows make it brake. Following would pull it towards the stop and the leader's
+    speed, 0. A changes only between modes.
     """
 
     def __init__(self, params: SpeedPlanParams, ego: SpeedPlanEgo) -> None:
@@ -111,7 +118,8 @@ class CarFollowingMpc:
             A_hard[rows.entry_positions(A_pat, name, k, eps)] = 0.0
         A_cruise = A_pat.data.copy()
         A_cruise[rows.data_positions(A_pat, *_FOLLOW_ONLY)] = 0.0
-        self._modes = {"hard": (P_follow, A_hard), "cruise": (P_cruise, A_cruise)}
+        self._modes = {"hard": (P_follow, A_hard), "cruise": (P_cruise, A_cruise),
+                       "approach": (P_cruise, A_hard)}  # fmt: skip
 
     def _constant_b(self) -> np.ndarray:
         p, rows = self.params, self._rows
@@ -159,6 +167,16 @@ class CarFollowingMpc:
         v_obs = np.full(self.n + 1, v_cap)
         return self._solve(float(v_ego), float(a_ego), 0.0, v_cap * self.t, v_obs, v_cap, False)
 
+    def approach(self, v_ego: float, a_ego: float, gap: float, v_target: float) -> SpeedPlan:
+        """Drive at v_target [m/s] towards a stop point ``gap`` [m] ahead, braking only as
+        the hard safety rows to a standing leader there demand (see the class)."""
+        if not finite(v_ego, a_ego, gap, v_target):
+            return failed_plan(self.t, "NonFinite", 0.0)
+        v_cap = min(max(float(v_target), 0.0), self.params.max_speed)
+        s_obs, v_obs = np.zeros(self.n + 1), np.zeros(self.n + 1)
+        return self._solve(float(v_ego), float(a_ego), float(gap), s_obs, v_obs, v_cap, True,
+                           approach=True)  # fmt: skip
+
     # ---------------------------------------------------------------- internals
 
     def _speed_bounds(
@@ -183,7 +201,7 @@ class CarFollowingMpc:
 
     def _vectors(
         self, v_ego: float, a_prev: float, gap: float, s_obs: np.ndarray, v_obs: np.ndarray,
-        v_cap: float, follow: bool,
+        v_cap: float, follow: bool, approach: bool = False,
     ) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
         """(q, b) of one plan: the leader's motion, the ego's state and the mode."""
         p, dt, th, d0, rows = self.params, self.dt, self._th, self._d0, self._rows
@@ -205,6 +223,8 @@ class CarFollowingMpc:
                 b[rows[name]] = OFF_ROW_B
         q = self._q.copy()
         q[self._z.inputs.start] = -2.0 * p.cf_weight_jerk * a_prev  # a_{-1} in the jerk term
+        if approach:  # omega_Dv (v_h - v_cap)^2 with v_h = v_obs - Dv: linear in Dv
+            q[self._z.second] = 2.0 * p.cf_weight_speed * (v_cap - vo)
         return q, b
 
     def _solve(
@@ -216,6 +236,7 @@ class CarFollowingMpc:
         v_obs: np.ndarray,
         v_cap: float,
         follow: bool,
+        approach: bool = False,
     ) -> SpeedPlan:
         a_prev = min(max(a_ego, self.a_min), self.a_max)
         # Near rest a braking a_ego cannot last: easing a = -A to 0 at half the jerk
@@ -223,8 +244,8 @@ class CarFollowingMpc:
         # carried into the jerk rows (at rest the brakes "release" at once) and the
         # plan never has to reverse to honour the jerk limit.
         a_prev = max(a_prev, -math.sqrt(self.params.cf_max_jerk * max(v_ego, 0.0)))
-        q, b = self._vectors(v_ego, a_prev, gap, s_obs, v_obs, v_cap, follow)
-        res = self._solve_mode(q, b, "hard" if follow else "cruise")
+        q, b = self._vectors(v_ego, a_prev, gap, s_obs, v_obs, v_cap, follow, approach)
+        res = self._solve_mode(q, b, "approach" if approach else "hard" if follow else "cruise")
         solve_time = res.solve_time
         if follow and not res.ok and res.status != "NonFinite":
             self.safety_relaxed += 1

@@ -4,17 +4,19 @@ Each planning cycle:
 1. While a lane change is under way (change flag 1), keep the committed path and only
    re-plan the speed on it; the flag drops when the ego reaches the target lane's centre.
    Not the paper's: if the gap closes before the ego's centre has crossed into the
-   target lane, the change is abandoned and the cycle plans anew from step 2 (not yet
-   for forced merges, see ``_change_speed``).
+   target lane, the change is abandoned and the cycle plans anew from step 2 (a forced
+   merge only while the ego could still stop to wait before its lane's end).
 2. Otherwise pick the target obstacle (TO): the nearest vehicle ahead in the ego's lane,
    within D_t, slower than the desired speed.
 3. For each allowed side whose lane exists along the manoeuvre, plan the lane-change
    path by GDM over the road + TO potential (TO static), then the speed on that path
-   with the target lane's vehicles as constraints. Feasible, and (not the paper's;
-   not yet for forced merges) every target-lane vehicle the ego ends up ahead of can
-   stay behind it braking comfortably (``gap_acceptance.py``): commit (flag 1).
+   with the target lane's vehicles as constraints. Feasible, and (not the paper's)
+   every target-lane vehicle the ego ends up ahead of can stay behind it braking
+   comfortably (``gap_acceptance.py``): commit (flag 1).
 4. No TO, or no feasible change: keep the lane, following the leader (car-following
-   MPC) or cruising at the desired speed.
+   MPC) or cruising at the desired speed; towards the end of a lane the route leaves,
+   driving on at the flow's speed and stopping where a change from standstill still
+   fits (``_approach_speed``).
 
 With obstacle prediction (``planner.prediction`` other than "none", not the paper's):
 a vehicle predicted to enter a lane within ``planner.horizon`` counts as in it (a cut-in
@@ -173,8 +175,9 @@ class ApfPlanner:
             and self._decision_speed(leader) < desired - self.cfg.strategy.slower_margin
         )
         clock = self.clock
+        lanes = self._candidate_lanes(ego, traffic, leader) if is_target else []
         if is_target:
-            for target_lane in self._candidate_lanes(ego, traffic, leader):
+            for target_lane in lanes:
                 with clock.section("path"):
                     path = self._lane_change_path(ego, traffic, leader, target_lane)
                 if path is None:
@@ -192,7 +195,10 @@ class ApfPlanner:
                     info = PlanInfo(speed.status)
                     return self._reference(ego, path, target_lane, speed, "change", leader.id, info)
         with clock.section("speed"):
-            speed = self._follow_speed(ego, leader)
+            if is_target and is_lane_end(leader.id):
+                speed = self._approach_speed(ego, traffic, leader, desired, lanes)
+            else:
+                speed = self._follow_speed(ego, leader)
         mode = "follow" if is_target else "keep"
         info = PlanInfo(speed.status, fallback=not speed.ok)
         target = leader.id if is_target else ""
@@ -333,16 +339,8 @@ class ApfPlanner:
             (self.cfg.road.merge_time_headway, self.cfg.road.merge_standstill) if merge else None,
             v_target,
         )  # fmt: skip
-        # Not for forced merges (yet): an ego that waits at its wall stops ~5 m before it,
-        # with no room left for a change path, and reaches the end of an acceleration lane
-        # far below the flow's speed, so it found no gap (SUMO's ramp: onramp.0 stood there
-        # for 350 s).
-        if (
-            speed.ok
-            and not merge
-            and not self._followers_can_stay_behind(
-                ego, traffic, sel, behind, path, target_lane, speed
-            )
+        if speed.ok and not self._followers_can_stay_behind(
+            ego, traffic, sel, behind, path, target_lane, speed
         ):
             return dataclasses.replace(speed, ok=False, status="FollowerGap")
         return speed
@@ -377,7 +375,7 @@ class ApfPlanner:
             ego, traffic, change.path, change.target_lane, change.let_pass, enter,
             merge=is_wall(change.target_id), start_speed=change.start_speed,
         )  # fmt: skip
-        if not speed.ok and ego.lane == change.from_lane and not is_wall(change.target_id):
+        if not speed.ok and ego.lane == change.from_lane and self._can_wait(ego, traffic):
             # The gap closed before the ego crossed: go back to its lane (and, at a lane
             # end, on to its wall) rather than cut in ahead of a follower that cannot
             # stay behind (LC2013 aborts so too); the cycle may pick another gap.
@@ -399,6 +397,41 @@ class ApfPlanner:
         return self._reference(
             ego, change.path, change.target_lane, speed, "change", change.target_id, info
         )
+
+    def _approach_speed(
+        self, ego, traffic: Neighbours, wall: Leader, desired: float, lanes: list[int]
+    ) -> SpeedPlan:
+        """No gap yet in the lanes the ego must change to before its lane ends: drive on
+        at the speed of their flow beside it (up to the desired speed), so that a gap at
+        that speed can be taken (what an acceleration lane is for), slowing at
+        ``road.anticipation_decel`` only as far as stopping ``road.lane_end_wait_room``
+        before the end needs (there it waits, with room for a change from standstill).
+        Following the end as a standing leader instead pulls the ego towards rest and
+        stops it d_0 before the end, where no change path fits (SUMO's ramp: it reached
+        the end at walking pace and stood there)."""
+        near = np.isin(traffic.lane, lanes) & (
+            np.abs(traffic.s - ego.s) < self.cfg.strategy.target_horizon
+        )
+        v_target = min(desired, float(np.median(traffic.speed[near]))) if near.any() else desired
+        wait_room, ds_s = self.cfg.road.lane_end_wait_room, self.cfg.speed.cf_min_gap
+        room = max(wall.gap - wait_room, 0.0)
+        v_target = min(v_target, math.sqrt(2.0 * self.cfg.road.anticipation_decel * room))
+        # the MPC keeps ds_s to its stop point: put that point where the ego is to wait
+        stop = wall.gap - (wait_room - ds_s)
+        return self.car_following.approach(ego.speed, ego.accel, stop, v_target)
+
+    def _can_wait(self, ego: EgoObservation, traffic: Neighbours) -> bool:
+        """Whether the committed change may be given up: always, unless the road forces
+        it and the ego could no longer stop ``road.lane_end_wait_room`` before its lane's
+        end braking at ``speed.lc_max_decel`` (there, with no room for a change from
+        standstill, it would wait for ever: past that point a forced merge goes on)."""
+        wall = self.change.target_id
+        if not is_lane_end(wall) or wall not in traffic.ids:
+            return True
+        i = traffic.ids.index(wall)
+        gap = traffic.s[i] - 0.5 * traffic.length[i] - ego.s - self.cfg.vehicle.cg_to_front
+        stop = ego.speed**2 / (2.0 * self.cfg.speed.lc_max_decel)
+        return gap - self.cfg.road.lane_end_wait_room >= stop
 
     def _follow_speed(self, ego: EgoObservation, leader: Leader | None) -> SpeedPlan:
         desired = self.road.speed.desired(ego.s, self.lane, self.cfg.ego.desired_speed)
