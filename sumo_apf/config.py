@@ -214,6 +214,10 @@ class StrategyParams:
     follower_decel: float = 3.0  # [m/s^2] b
     follower_reaction_time: float = 1.0  # [s] tau
     follower_min_gap: float = 2.5  # [m] g_0
+    # [s] after no change to a TO was feasible, the next try comes this much later (the
+    # same TO; a new TO is tried at once): a driver's glance, not every 50 ms cycle. In
+    # dense traffic ~97 % of tries fail and they were a third of the planner's time.
+    retry_interval: float = 0.25
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,7 @@
 """The lane-change strategy of Fig. 5 on a straight road, without SUMO."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -114,6 +116,29 @@ def test_target_lane_vehicle_alongside_blocks_the_change():
     cars = traffic(("to", 160.0, 0.0, 0, 0.0), ("side", 102.0, 4.0, 1, V))
     ref = p.plan(ego_at(100.0, 0.0, 0), cars)
     assert ref.mode == "follow" and p.change is None
+
+
+def test_a_change_found_infeasible_is_tried_again_after_the_retry_interval():
+    """Blocked by a car alongside at t = 0; the car is gone at 0.1 s: the same TO is
+    tried again only from 0.25 s (``strategy.retry_interval``), a new TO at once, and
+    with the interval 0 every cycle."""
+    free = traffic(("to", 160.0, 0.0, 0, 0.0))
+    blocked = traffic(("to", 160.0, 0.0, 0, 0.0), ("side", 102.0, 4.0, 1, V))
+
+    def ego(t):
+        return dataclasses.replace(ego_at(100.0 + V * t, 0.0, 0), t=t)
+
+    p = planner(layout((4.0, 4.0)))
+    assert p.plan(ego(0.0), blocked).mode == "follow"
+    assert p.plan(ego(0.1), free).mode == "follow"  # not tried yet
+    assert p.plan(ego(0.25), free).mode == "change"
+    p = planner(layout((4.0, 4.0)))
+    p.plan(ego(0.0), blocked)
+    other = traffic(("to2", 160.0, 0.0, 0, 0.0))
+    assert p.plan(ego(0.05), other).mode == "change"  # another TO: tried at once
+    p = planner(layout((4.0, 4.0)), **{"strategy.retry_interval": 0.0})
+    p.plan(ego(0.0), blocked)
+    assert p.plan(ego(0.05), free).mode == "change"
 
 
 def test_a_committed_change_the_ego_has_left_is_replanned_from_where_it_is():

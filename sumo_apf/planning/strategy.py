@@ -92,6 +92,7 @@ class ApfPlanner:
         self.settling: GdmPath | None = None  # a completed change's path, until its end
         self.lane_changes = 0  # completed
         self.replans = 0  # committed paths dropped because the ego had left them
+        self.failed_try: tuple[str, float] | None = None  # (TO id, t [s]) of a try in vain
         self.prediction = cfg.planner.prediction
         self.clock = StageClock(*PLAN_STAGES)  # [s] wall time of its path and speed parts
         self.predicted: PredictedTraffic | None = None  # this cycle's; None: "none"
@@ -176,7 +177,7 @@ class ApfPlanner:
         )
         clock = self.clock
         lanes = self._candidate_lanes(ego, traffic, leader) if is_target else []
-        if is_target:
+        if is_target and self._may_try(ego.t, leader.id):
             for target_lane in lanes:
                 with clock.section("path"):
                     path = self._lane_change_path(ego, traffic, leader, target_lane)
@@ -194,6 +195,7 @@ class ApfPlanner:
                     self.settling = None
                     info = PlanInfo(speed.status)
                     return self._reference(ego, path, target_lane, speed, "change", leader.id, info)
+            self.failed_try = (leader.id, ego.t)
         with clock.section("speed"):
             if is_target and is_lane_end(leader.id):
                 speed = self._approach_speed(ego, traffic, leader, desired, lanes)
@@ -203,6 +205,15 @@ class ApfPlanner:
         info = PlanInfo(speed.status, fallback=not speed.ok)
         target = leader.id if is_target else ""
         return self._reference(ego, self.settling, self.lane, speed, mode, target, info)
+
+    def _may_try(self, t: float, to_id: str) -> bool:
+        """Whether to plan changes around the TO ``to_id`` at time t [s]: not within
+        ``strategy.retry_interval`` of a try around the same TO that found none (a
+        lane's end or stop line is tried every cycle: a merge's gap is short-lived)."""
+        if self.failed_try is None or is_wall(to_id):
+            return True
+        failed_id, failed_t = self.failed_try
+        return failed_id != to_id or t - failed_t >= self.cfg.strategy.retry_interval - 1e-9
 
     def _drop_a_path_left_behind(self, ego: EgoObservation) -> None:
         """An ego further than ``strategy.replan_deviation`` from its committed path (a
