@@ -11,6 +11,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+import scipy.sparse
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -300,8 +301,20 @@ def test_work_per_plan():
     aim = 80.0 + 0.5 * P.attraction_offset
     assert aim / P.step_length <= path.steps < 1.5 * aim / P.step_length
     assert path.steps < P.max_steps
-    gdm._qp_structure.cache_clear()
+    gdm._smoothing_solver.cache_clear()
     for _ in range(5):
         plan_path(f, 0.0, 0.0, VEH)
-    info = gdm._qp_structure.cache_info()
+    info = gdm._smoothing_solver.cache_info()
     assert (info.misses, info.hits) == (1, 4)
+
+
+def test_the_reused_smoothing_solver_holds_each_plans_p():
+    """The P data each plan scatters into the reused solver is 2 h (I / l^3 + D3'D3 l^3)
+    entry for entry, in the solver's pattern order."""
+    n, h, ell = 40, 1.0, 12.5
+    qp, eye, jerk = gdm._smoothing_solver(n, h, False)
+    D3tD3, identity, _ = gdm._qp_structure(n, h, False)
+    P = qp.P_pattern.copy()
+    P.data = 2.0 * h * (eye / ell**3 + jerk * ell**3)
+    expected = scipy.sparse.triu(2.0 * h * (identity / ell**3 + D3tD3 * ell**3))
+    assert abs(P - expected).max() == 0.0

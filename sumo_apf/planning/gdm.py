@@ -371,6 +371,24 @@ def _qp_structure(
     return sp.csc_matrix(D3.T @ D3), eye, sp.vstack(blocks, format="csc")
 
 
+@lru_cache(maxsize=64)
+def _smoothing_solver(
+    n: int, h: float, curvature_rows: bool
+) -> tuple[PersistentQp, np.ndarray, np.ndarray]:
+    """(solver, identity data, D3'D3 data) of one grid and row set, the data in the
+    order of the solver's P pattern: each plan updates P for its own l in place (0.5
+    against 2.1 ms for a solver built per plan). Built on P at l = 1, so its scaling,
+    and every answer, is the same whatever was solved before; a solver built at l >= 10
+    stopped at AlmostSolved on most paths, this one solves them (objectives within
+    1e-6 of the best of l = 1, 3, 10)."""
+    jerk, eye, A = _qp_structure(n, h, curvature_rows)
+    qp = PersistentQp(eye + jerk, A, n_eq=6, settings=smoothing_settings())
+    pattern = qp.P_pattern
+    rows = pattern.indices
+    cols = np.repeat(np.arange(n), np.diff(pattern.indptr))
+    return qp, (rows == cols).astype(float), np.asarray(jerk[rows, cols]).ravel()
+
+
 def _smoothing_qp(
     y: np.ndarray,
     h: float,
@@ -389,14 +407,13 @@ def _smoothing_qp(
     b_eq = np.array([start[0], start[1] - start[0], start[2] - 2 * start[1] + start[0],
                      d_end, d_end, d_end])  # fmt: skip
     for curvature_rows in (False, True):
-        jerk, eye, A = _qp_structure(n, h, curvature_rows)
+        qp, eye, jerk = _smoothing_solver(n, h, curvature_rows)
         # Objective divided by ell^3: the terms' entries are then ~1/ell^3 and ~20 ell^3,
         # the balance that gave clarabel the most accurate optimum (ell^-6 loses ~1e-4).
-        P = 2.0 * h * (eye / ell**3 + jerk * ell**3)
+        P_data = 2.0 * h * (eye / ell**3 + jerk * ell**3)
         q = -2.0 * h * y / ell**3
         b = [b_eq, hi, -lo] + ([np.full(2 * (n - 2), kappa)] if curvature_rows else [])
-        qp = PersistentQp(P, A, n_eq=6, settings=smoothing_settings())
-        result = qp.solve(q, np.concatenate(b))
+        result = qp.solve(q, np.concatenate(b), P_data=P_data)
         if not result.ok:
             if curvature_rows:
                 return y.copy(), False
