@@ -127,7 +127,12 @@ def place_on_road(
             x[mine], y[mine], s_est[mine] - _LOCATE_WINDOW, s_est[mine] + _LOCATE_WINDOW
         )
         s[mine], d[mine] = s_w, d_w
-        lane[mine] = layout.nearest_lane(s_w, d_w)
+        # The lane nearest to d (a car changing lanes), where the layout has its own lane
+        # at s: within the first metre of a section it may not yet, and the nearest
+        # lane present then was one 6 m away (SUMO's ramp: a main-road car counted in
+        # the ego's acceleration lane for one cycle, and the ego's merge flip-flopped).
+        own = lane[mine]
+        lane[mine] = np.where(layout.has_lane(s_w, own), layout.nearest_lane(s_w, d_w), own)
     if feeder.any():  # not on the road yet: where it will enter, on the lane it joins
         s[feeder] = s_est[feeder]
         # d of the lane it joins where that lane begins (it need not exist at s yet)

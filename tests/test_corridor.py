@@ -64,3 +64,28 @@ def test_locate_takes_the_first_stretch_on_a_tie():
                          CorridorLane("a_0", 1, pos, np.array([20.0, 30.0]))])  # fmt: skip
     s, lane, _ = corridor.locate(["a_0"], np.array([0.0]), 10.0)
     assert s[0] == 0.0 and lane[0] == 0
+
+
+def test_a_car_on_a_lane_the_layout_does_not_have_yet_keeps_its_own_lane():
+    """Lanes 1 and 2 begin at s = 100 m (lane 0 on its own before). A car on SUMO lane
+    "main_2" (corridor lane 2) half a metre before that, 6.4 m left of the reference line,
+    is in lane 2, not in lane 0, the only lane present where it is; one on "main_1" at
+    110 m straddling into lane 2 is in the lane nearest to it."""
+    from sumo_apf.geometry.lanes import LaneLayout, LaneSection
+    from sumo_apf.geometry.refline import ReferenceLine
+    from sumo_apf.perception import Detections, place_on_road
+
+    line = ReferenceLine(np.array([[0.0, 0.0], [400.0, 0.0]]))
+    layout = LaneLayout([LaneSection(0.0, (3.2,)), LaneSection(100.0, (3.2, 3.2, 3.2))])
+    corridor = Corridor([
+        CorridorLane("main_1", 1, np.array([0.0, 300.0]), np.array([99.5, 399.5])),
+        CorridorLane("main_2", 2, np.array([0.0, 300.0]), np.array([99.5, 399.5])),
+    ])  # fmt: skip
+    x, y = np.array([99.5, 110.0]), np.array([6.4, 5.0])
+    n = len(x)
+    z = np.zeros(n)
+    det = Detections(("a", "b"), x, y, z, z, z, np.full(n, 4.6), np.full(n, 1.8),
+                     ("main_2", "main_1"), np.array([0.0, 10.5]))  # fmt: skip
+    placed = place_on_road(det, line, layout, corridor, 90.0)
+    assert placed.lane.tolist() == [2, 2]
+    assert placed.s == pytest.approx([99.5, 110.0])
