@@ -9,7 +9,11 @@ Modes (``planner.prediction``):
   (the neighbouring lane its lateral rate points at, else its own lane), at a rate that
   starts at its lateral rate; a car drifting within its lane returns to its centre.
 
-The lateral rate is v sin(yaw - road heading) (small-angle Frenet, straight enough roads).
+The lateral rate is v sin(yaw - road heading) (small-angle Frenet, straight enough roads)
+less the drift of the car's own lane in d (its centre's slope times v): where the
+reference line moves over to another lane (an acceleration lane, a lane that ends) a car
+keeping its lane has a rate in d that is no lane change. Its offset from its lane's
+centre moves at the rest; the centre carries it along s.
 """
 
 from __future__ import annotations
@@ -50,6 +54,17 @@ def lateral_rate(traffic: Neighbours, line: ReferenceLine) -> np.ndarray:
     return traffic.speed * np.sin(traffic.yaw - heading)
 
 
+def _lane_shift(traffic: Neighbours, s: np.ndarray, layout: LaneLayout) -> np.ndarray:
+    """[m] (n, T) how far each vehicle's own lane has moved in d from its s now to s
+    (n, T); 0 where the lane is not there at both (it ends or has not begun: no centre
+    to follow) and off the road (lane -1)."""
+    lane = traffic.lane[:, None]
+    s0 = np.broadcast_to(traffic.s[:, None], s.shape)
+    here = (lane >= 0) & layout.has_lane(s, lane) & layout.has_lane(s0, lane)
+    shift = np.asarray(layout.centre(s, lane), float) - np.asarray(layout.centre(s0, lane), float)
+    return np.where(here, shift, 0.0)
+
+
 def predict(
     traffic: Neighbours, t: np.ndarray, mode: str, line: ReferenceLine, layout: LaneLayout
 ) -> PredictedTraffic:
@@ -67,11 +82,14 @@ def predict(
         accel = traffic.accel if mode == "ca" else np.zeros(len(traffic))
         disp, v = predict_constant_accel(traffic.speed, accel, t)
         s = traffic.s[:, None] + disp
-        rate = lateral_rate(traffic, line)
+        # lane-relative: its lane's drift in d over the next metre is no lateral motion
+        drift = _lane_shift(traffic, traffic.s[:, None] + 1.0, layout)[:, 0] * traffic.speed
+        rate = lateral_rate(traffic, line) - drift
         if mode == "lane":
             d = _along_lane(traffic, rate, t, layout)
         else:
             d = traffic.d[:, None] + rate[:, None] * t[None, :]
+        d += _lane_shift(traffic, s, layout)  # carried along by its lane
     lane = layout.nearest_lane(s, d) if len(traffic) else np.zeros(shape, dtype=int)
     return PredictedTraffic(t, s, d, v, np.asarray(lane).reshape(shape))
 

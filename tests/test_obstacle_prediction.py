@@ -53,6 +53,25 @@ def test_cv_moves_at_speed_and_lateral_rate():
     np.testing.assert_allclose(p.v[0], 20.0)
 
 
+@pytest.mark.parametrize("mode", ["cv", "ca", "lane"])
+def test_a_car_keeping_its_lane_where_the_lanes_move_against_the_line_stays_in_it(mode):
+    """Three 3.2 m lanes drift right at 0.03 m/m up to s = 100 m (the reference line
+    moving over to another lane, as along an acceleration lane), then run parallel to
+    it. A car in lane 2 at 90 m, heading along its lane at 25 m/s, has d' = -0.75 m/s
+    but changes no lane: it is predicted in lane 2, on its centre (extrapolating d'
+    put it in lane 1 after 2.6 s)."""
+    sections = [LaneSection(float(k), (3.2, 3.2, 3.2),
+                            offsets=tuple(3.2 * i - 0.03 * min(k, 100) for i in range(3)))
+                for k in range(0, 300)]  # fmt: skip
+    layout = LaneLayout(sections)
+    d0 = 6.4 - 0.03 * 90
+    car = cars(("a", 90.0, d0, 2, 25.0, 0.0, math.atan(-0.03)))
+    p = predict(car, T, mode, LINE, layout)
+    assert np.all(p.lane[0] == 2)
+    centre = np.asarray(layout.centre(p.s[0], 2))
+    np.testing.assert_allclose(p.d[0], centre, atol=0.02)
+
+
 def test_ca_brakes_to_rest_and_stays():
     p = predict(cars(("a", 100.0, 0.0, 0, 6.0, -3.0, 0.0)), T, "ca", LINE, LAYOUT)
     t = np.minimum(T, 2.0)  # stops at 2 s, 6 m on
