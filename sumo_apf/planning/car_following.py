@@ -101,8 +101,9 @@ class CarFollowingMpc:
         )
 
     def _mode_data(self) -> None:
-        """(P, A) data of following with the safety rows hard (the paper's) and of
-        cruising (omega_Dd = 0, follow rows off); A as built is the relaxed one."""
+        """(P, A) data of following with the safety rows hard (the paper's), of cruising
+        (omega_Dd = 0, follow rows off) and of approaching (cruise's P, following's
+        hard A); A as built is the relaxed one."""
         p, P_pat, A_pat, rows = self.params, self._qp.P_pattern, self._qp.A_pattern, self._rows
         idx_d = 2 * np.arange(self.n)  # Dds_k (diagonal of the state block)
         pos_d = entry_positions(P_pat, idx_d, idx_d)
@@ -157,7 +158,7 @@ class CarFollowingMpc:
         v_cap = min(max(float(v_cap), 0.0), self.params.max_speed)
         a_obs = float(a_lead) if accel_as_given else min(float(a_lead), 0.0)
         disp, v_obs = predict_constant_accel(np.array([float(v_lead)]), np.array([a_obs]), self.t)
-        return self._solve(float(v_ego), float(a_ego), float(gap), disp[0], v_obs[0], v_cap, True)
+        return self._solve(float(v_ego), float(a_ego), float(gap), disp[0], v_obs[0], v_cap, "hard")
 
     def cruise(self, v_ego: float, a_ego: float, v_desired: float) -> SpeedPlan:
         """No leader: track v_desired [m/s] (a virtual leader at that speed, no gap rows)."""
@@ -165,7 +166,7 @@ class CarFollowingMpc:
             return failed_plan(self.t, "NonFinite", 0.0)
         v_cap = min(max(float(v_desired), 0.0), self.params.max_speed)
         v_obs = np.full(self.n + 1, v_cap)
-        return self._solve(float(v_ego), float(a_ego), 0.0, v_cap * self.t, v_obs, v_cap, False)
+        return self._solve(float(v_ego), float(a_ego), 0.0, v_cap * self.t, v_obs, v_cap, "cruise")
 
     def approach(self, v_ego: float, a_ego: float, gap: float, v_target: float) -> SpeedPlan:
         """Drive at v_target [m/s] towards a stop point ``gap`` [m] ahead, braking only as
@@ -174,8 +175,7 @@ class CarFollowingMpc:
             return failed_plan(self.t, "NonFinite", 0.0)
         v_cap = min(max(float(v_target), 0.0), self.params.max_speed)
         s_obs, v_obs = np.zeros(self.n + 1), np.zeros(self.n + 1)
-        return self._solve(float(v_ego), float(a_ego), float(gap), s_obs, v_obs, v_cap, True,
-                           approach=True)  # fmt: skip
+        return self._solve(float(v_ego), float(a_ego), float(gap), s_obs, v_obs, v_cap, "approach")
 
     # ---------------------------------------------------------------- internals
 
@@ -201,7 +201,7 @@ class CarFollowingMpc:
 
     def _vectors(
         self, v_ego: float, a_prev: float, gap: float, s_obs: np.ndarray, v_obs: np.ndarray,
-        v_cap: float, follow: bool, approach: bool = False,
+        v_cap: float, mode: str,
     ) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
         """(q, b) of one plan: the leader's motion, the ego's state and the mode."""
         p, dt, th, d0, rows = self.params, self.dt, self._th, self._d0, self._rows
@@ -218,12 +218,12 @@ class CarFollowingMpc:
         b[rows["v_ceiling"]] = np.minimum(p.cf_max_speed_error, ceiling - vo)  # v_h <= ceiling
         for name, value in (("gap", th * vo + d0 - p.cf_min_gap), ("ttc", th * vo + d0)):
             b[rows[name]] = value
-        if not follow:
+        if mode == "cruise":
             for name in _FOLLOW_ONLY:
                 b[rows[name]] = OFF_ROW_B
         q = self._q.copy()
         q[self._z.inputs.start] = -2.0 * p.cf_weight_jerk * a_prev  # a_{-1} in the jerk term
-        if approach:  # omega_Dv (v_h - v_cap)^2 with v_h = v_obs - Dv: linear in Dv
+        if mode == "approach":  # omega_Dv (v_h - v_cap)^2 with v_h = v_obs - Dv: linear in Dv
             q[self._z.second] = 2.0 * p.cf_weight_speed * (v_cap - vo)
         return q, b
 
@@ -235,19 +235,19 @@ class CarFollowingMpc:
         s_obs: np.ndarray,
         v_obs: np.ndarray,
         v_cap: float,
-        follow: bool,
-        approach: bool = False,
+        mode: str,
     ) -> SpeedPlan:
+        """One plan in ``mode`` ("hard": following, "cruise" or "approach"; the class)."""
         a_prev = min(max(a_ego, self.a_min), self.a_max)
         # Near rest a braking a_ego cannot last: easing a = -A to 0 at half the jerk
         # limit costs A^2 / j_max of speed, so braking beyond sqrt(j_max v) is not
         # carried into the jerk rows (at rest the brakes "release" at once) and the
         # plan never has to reverse to honour the jerk limit.
         a_prev = max(a_prev, -math.sqrt(self.params.cf_max_jerk * max(v_ego, 0.0)))
-        q, b = self._vectors(v_ego, a_prev, gap, s_obs, v_obs, v_cap, follow, approach)
-        res = self._solve_mode(q, b, "approach" if approach else "hard" if follow else "cruise")
+        q, b = self._vectors(v_ego, a_prev, gap, s_obs, v_obs, v_cap, mode)
+        res = self._solve_mode(q, b, mode)
         solve_time = res.solve_time
-        if follow and not res.ok and res.status != "NonFinite":
+        if mode != "cruise" and not res.ok and res.status != "NonFinite":
             self.safety_relaxed += 1
             res = self._relaxed.solve(q, b)
             self.qp_fallbacks += res.fallback
