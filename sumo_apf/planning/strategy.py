@@ -106,13 +106,16 @@ class ApfPlanner:
         ahead = self._in_lane(traffic, lane) & (traffic.s > ego.s)
         if not np.any(ahead):
             return None
-        gaps = traffic.s - ego.s - 0.5 * traffic.length - self.cfg.vehicle.cg_to_front
-        gaps = np.where(ahead, gaps, np.inf)
+        gaps = np.where(ahead, self._gaps_ahead(ego, traffic), np.inf)
         i = int(np.argmin(gaps))
         if gaps[i] > self.cfg.strategy.leader_range:
             return None
         return Leader(i, traffic.ids[i], float(gaps[i]), float(traffic.speed[i]),
                       float(traffic.accel[i]))  # fmt: skip
+
+    def _gaps_ahead(self, ego: EgoObservation, traffic: Neighbours) -> np.ndarray:
+        """[m] bumper-to-bumper gap from the ego's front to each vehicle's rear, along s."""
+        return traffic.s - ego.s - 0.5 * traffic.length - self.cfg.vehicle.cg_to_front
 
     def _in_lane(self, traffic: Neighbours, lane: int) -> np.ndarray:
         """Vehicles in ``lane`` now or, with prediction, at any time up to its horizon."""
@@ -176,8 +179,10 @@ class ApfPlanner:
             and self._decision_speed(leader) < desired - self.cfg.strategy.slower_margin
         )
         clock = self.clock
-        lanes = self._candidate_lanes(ego, traffic, leader) if is_target else []
-        if is_target and self._may_try(ego.t, leader.id):
+        # (a lane end is tried every cycle, so its approach always has the lanes)
+        trying = is_target and self._may_try(ego.t, leader.id)
+        lanes = self._candidate_lanes(ego, traffic, leader) if trying else []
+        if trying:
             for target_lane in lanes:
                 with clock.section("path"):
                     path = self._lane_change_path(ego, traffic, leader, target_lane)
@@ -439,8 +444,7 @@ class ApfPlanner:
         wall = self.change.target_id
         if not is_lane_end(wall) or wall not in traffic.ids:
             return True
-        i = traffic.ids.index(wall)
-        gap = traffic.s[i] - 0.5 * traffic.length[i] - ego.s - self.cfg.vehicle.cg_to_front
+        gap = float(self._gaps_ahead(ego, traffic)[traffic.ids.index(wall)])
         stop = ego.speed**2 / (2.0 * self.cfg.speed.lc_max_decel)
         return gap - self.cfg.road.lane_end_wait_room >= stop
 
