@@ -354,11 +354,11 @@ def smoothing_settings() -> clarabel.DefaultSettings:
     return settings
 
 
-@lru_cache(maxsize=64)
 def _qp_structure(
     n: int, h: float, curvature_rows: bool
 ) -> tuple[sp.csc_matrix, sp.csc_matrix, sp.csc_matrix]:
-    """(D3'D3, identity, A) of the smoothing QP on n points of spacing h (read-only)."""
+    """(D3'D3, identity, A) of the smoothing QP on n points of spacing h (built once per
+    grid, by the cached ``_smoothing_solver``)."""
     D3 = difference(n, 3, h)
     eye = sp.eye(n, format="csc")
     E = eye[[0, 1, 2, n - 3, n - 2, n - 1]]
