@@ -28,7 +28,9 @@ NAMES = ("straight", "curve", "s_curve")
 LANE_WIDTH = 4.0  # [m]
 SPEED_LIMIT = 27.78  # [m/s]
 EGO_SPEED = 19.44  # [m/s]
-MAX_SPACING = 2.0  # [m] between consecutive shape points
+# [m] how far a segment may stray from the arc it stands for: h dtheta / 8 for a
+# segment of length h next to a heading change dtheta (1 m on R = 350 m: 0.36 mm)
+MAX_CHORD_ERROR = 1e-3
 MAX_HEADING_JUMP = 2.0  # [deg] between consecutive shape segments
 # Consecutive points closer than this are duplicates: a lane ends where the next
 # internal lane starts, and at a straight junction the internal lane is written
@@ -75,6 +77,14 @@ def chain_points(lanes: list) -> np.ndarray:
 def headings(pts: np.ndarray) -> np.ndarray:
     d = np.diff(pts, axis=0)
     return np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
+
+
+def max_chord_error(pts: np.ndarray) -> float:
+    """[m] the largest h dtheta / 8 over the segments beside each heading change: a
+    straight may be one long segment, a bend needs short ones."""
+    h = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    turn = np.abs(np.diff(headings(pts)))
+    return float(np.max(np.maximum(h[:-1], h[1:]) * turn) / 8.0) if len(turn) else 0.0
 
 
 def max_heading_jump_deg(pts: np.ndarray) -> float:
@@ -156,12 +166,11 @@ def test_lane_0_is_right_of_centre_and_lane_1_left(name):
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_shape_points_at_most_2m_apart_and_no_kinks_in_lanes(name):
+def test_shape_points_dense_where_lanes_bend_and_no_kinks_in_lanes(name):
     for edge in net(name).getEdges():
         for lane in edge.getLanes():
-            pts = np.asarray(lane.getShape())
-            assert np.max(np.linalg.norm(np.diff(pts, axis=0), axis=1)) <= MAX_SPACING
             pts = chain_points([lane])
+            assert max_chord_error(pts) <= MAX_CHORD_ERROR, lane.getID()
             if len(pts) > 2:
                 assert max_heading_jump_deg(pts) <= MAX_HEADING_JUMP, lane.getID()
 
@@ -172,7 +181,7 @@ def test_heading_continuous_along_route_through_junctions(name, index):
     chain = lane_chain(name, index)
     assert any(lane.getEdge().getFunction() == "internal" for lane in chain)
     pts = chain_points(chain)
-    assert np.max(np.linalg.norm(np.diff(pts, axis=0), axis=1)) <= MAX_SPACING
+    assert max_chord_error(pts) <= MAX_CHORD_ERROR
     assert max_heading_jump_deg(pts) <= MAX_HEADING_JUMP
 
 
