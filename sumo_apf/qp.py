@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from functools import cached_property
 
 import clarabel
 import daqp
@@ -47,9 +48,9 @@ class QpResult:
     active: np.ndarray | None = None  # (m,) bool rows active at x (DAQP), for warm starts
     fallback: bool = False  # DAQP failed on this problem and clarabel answered it
 
-    @property
+    @cached_property  # asked several times per solve; the result never changes
     def ok(self) -> bool:
-        return self.status in ("Solved", "AlmostSolved") and bool(np.all(np.isfinite(self.x)))
+        return self.status in ("Solved", "AlmostSolved") and bool(np.isfinite(self.x).all())
 
     @property
     def infeasible(self) -> bool:
@@ -292,8 +293,7 @@ class DaqpQp:
         else:
             self._load_dense(P_data, A_data, *dense)
         q, b = np.asarray(q, float), np.asarray(b, float)
-        shift = self._S @ b[: self.n_eq] if self.n_eq else None
-        f, b_c = self._vectors(q, b, shift)
+        f, b_c = self._vectors(q, b)
         flag, u, iters, lam = self._daqp(f, b_c)
         if flag < 0 and self._warm:  # a stale active set can be inconsistent: cold start
             self._warm = False
@@ -305,10 +305,10 @@ class DaqpQp:
         active_in = lam != 0.0
         self._sense[:] = np.where(active_in, _DAQP_ACTIVE, 0)
         self._warm = True
-        if shift is None:
+        if not self.n_eq:
             x, active = u, active_in
         else:
-            x = self._T @ u + shift
+            x = self._T @ u + self._S @ b[: self.n_eq]
             active = np.concatenate([np.ones(self.n_eq, bool), active_in])
         return QpResult(x, _DAQP_STATUS.get(flag, "Solved"), time.perf_counter() - t0, iters,
                         self.solver, active)  # fmt: skip
@@ -367,22 +367,29 @@ class DaqpQp:
         DAQP's setup would still pay for it) where their numbers changed."""
         if self._H is None:
             P = self._P_perm.fill(self._P_data)
-            self._H = P.toarray() if self._T is None else self._T.T @ (P @ self._T)
+            if self._T is None:
+                self._H = P.toarray()
+            else:
+                self._H = self._T.T @ (P @ self._T)
+                # f = T'(P S b_eq + q): dense maps, a sparse product costs ten times more
+                self._f_of_beq = self._T.T @ (P @ self._S)
+                self._f_of_q = np.ascontiguousarray(self._T.T)
         if self._Ac is None:
             A_in = self._in.fill(self._A_data)
-            A_c = A_in.toarray() if self._T is None else np.asarray(A_in @ self._T)
+            if self._T is None:
+                A_c = A_in.toarray()
+            else:
+                A_c = np.asarray(A_in @ self._T)
+                self._b_of_beq = np.asarray(A_in @ self._S)  # b_c = b_in - A_in S b_eq
             self._used = np.any(A_c != 0.0, axis=1)
             self._Ac = np.ascontiguousarray(A_c[self._used])
 
-    def _vectors(
-        self, q: np.ndarray, b: np.ndarray, shift: np.ndarray | None
-    ) -> tuple[np.ndarray, np.ndarray]:
+    def _vectors(self, q: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(f, upper bounds) of the condensed problem."""
-        if shift is None:
+        if not self.n_eq:
             return q, b
-        P = self._P_perm.matrix
-        A_in = self._in.matrix
-        return self._T.T @ (P @ shift + q), b[self.n_eq :] - A_in @ shift
+        b_eq = b[: self.n_eq]
+        return self._f_of_beq @ b_eq + self._f_of_q @ q, b[self.n_eq :] - self._b_of_beq @ b_eq
 
     def _daqp(self, f: np.ndarray, upper: np.ndarray) -> tuple[int, np.ndarray, int, np.ndarray]:
         """(exit flag, u, iterations, multipliers of every row) of one DAQP solve, warm

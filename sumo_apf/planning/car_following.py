@@ -23,7 +23,7 @@ from sumo_apf.planning.speed_qp import (
     failed_plan,
     finite,
     first_difference,
-    predict_constant_accel,
+    predict_one_constant_accel,
     solver_settings,
 )
 from sumo_apf.qp import QpResult, RowBlocks, entry_positions, make_qp
@@ -65,6 +65,9 @@ class CarFollowingMpc:
         self.a_max = min(ego.max_accel, ego.friction_accel)  # [m/s^2]
         self.a_min = -min(ego.max_decel, ego.friction_accel)  # [m/s^2]
         self.da_max = params.cf_max_jerk * dt  # [m/s^2] |Da| per step
+        # [m/s^2] half the jerk limit over the steps a is held (_speed_bounds)
+        self._ramp = 0.5 * self.da_max * (np.minimum(np.arange(n), nc - 1) + 1)
+        self._held = np.minimum(np.arange(n), nc - 1)  # the input acting at step k
         self._z = Horizon(n, nc, 1)
         self._A_d, B_d = car_following_matrices(dt, self._th)
         # the input acting at step k: a_k, held at a_{Nc-1} after N_c
@@ -157,8 +160,8 @@ class CarFollowingMpc:
             return failed_plan(self.t, "NonFinite", 0.0)
         v_cap = min(max(float(v_cap), 0.0), self.params.max_speed)
         a_obs = float(a_lead) if accel_as_given else min(float(a_lead), 0.0)
-        disp, v_obs = predict_constant_accel(np.array([float(v_lead)]), np.array([a_obs]), self.t)
-        return self._solve(float(v_ego), float(a_ego), float(gap), disp[0], v_obs[0], v_cap, "hard")
+        disp, v_obs = predict_one_constant_accel(float(v_lead), a_obs, self.t)
+        return self._solve(float(v_ego), float(a_ego), float(gap), disp, v_obs, v_cap, "hard")
 
     def cruise(self, v_ego: float, a_ego: float, v_desired: float) -> SpeedPlan:
         """No leader: track v_desired [m/s] (a virtual leader at that speed, no gap rows)."""
@@ -190,11 +193,10 @@ class CarFollowingMpc:
         full limit is then strictly inside: a degenerate feasible set made clarabel
         report PrimalInfeasible).
         """
-        n, dt = self.n, self.dt
-        k = np.minimum(np.arange(n), self.nc - 1) + 1  # a held after N_c
-        ramp = 0.5 * self.da_max * k  # half the jerk limit: the set keeps an interior
-        a_dn = np.clip(-self.params.cf_overspeed_decel, a_prev - ramp, a_prev + ramp)
-        a_up = np.clip(0.0, a_prev - ramp, a_prev + ramp)
+        dt, ramp = self.dt, self._ramp
+        lo, hi = a_prev - ramp, a_prev + ramp
+        a_dn = np.minimum(np.maximum(-self.params.cf_overspeed_decel, lo), hi)  # np.clip's
+        a_up = np.minimum(np.maximum(0.0, lo), hi)
         v_dn = v_ego + dt * np.cumsum(a_dn)
         v_up = v_ego + dt * np.cumsum(a_up)
         return np.minimum(0.0, v_up), np.maximum(v_cap, v_dn)
@@ -255,9 +257,12 @@ class CarFollowingMpc:
         if not res.ok:
             return failed_plan(self.t, res.status, solve_time, res.fallback)
         x, z, dt = res.x, self._z, self.dt
-        v = np.r_[v_ego, v_obs[1:] - x[z.second]]
-        a = x[z.inputs][np.minimum(np.arange(self.n), self.nc - 1)]
-        s = np.r_[0.0, np.cumsum(v[:-1] * dt + 0.5 * a * dt * dt)]
+        v = np.empty(self.n + 1)
+        v[0], v[1:] = v_ego, v_obs[1:] - x[z.second]
+        a = x[z.inputs][self._held]
+        s = np.empty(self.n + 1)
+        s[0] = 0.0
+        np.cumsum(v[:-1] * dt + 0.5 * a * dt * dt, out=s[1:])
         return SpeedPlan(self.t.copy(), s, v, a, res.status, solve_time, True, res.fallback)
 
     def _solve_mode(self, q: np.ndarray, b: np.ndarray, mode: str) -> QpResult:
@@ -313,4 +318,7 @@ def leader_disturbance(s_obs: np.ndarray, v_obs: np.ndarray, dt: float) -> np.nd
     speeds v_obs [m/s] at t_0 .. t_N: w_d = (s_obs,k+1 - s_obs,k) - v_obs,k dt,
     w_v = v_obs,k+1 - v_obs,k.
     """
-    return np.column_stack([np.diff(s_obs) - v_obs[:-1] * dt, np.diff(v_obs)])
+    w = np.empty((len(s_obs) - 1, 2))
+    w[:, 0] = (s_obs[1:] - s_obs[:-1]) - v_obs[:-1] * dt  # np.diff's floats
+    w[:, 1] = v_obs[1:] - v_obs[:-1]
+    return w

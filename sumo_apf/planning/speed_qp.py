@@ -12,6 +12,7 @@ travels from where it is now. The formulations and their derivations are in
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import clarabel
@@ -87,8 +88,14 @@ def failed_plan(t: np.ndarray, status: str, solve_time: float, fallback: bool = 
 def finite(*values: object) -> bool:
     """All values are numbers (or arrays of them) and finite."""
     try:
-        return all(np.all(np.isfinite(np.asarray(v, dtype=float))) for v in values)
-    except (TypeError, ValueError):
+        for v in values:
+            # a plain number (every plan's scalars) without a round trip through numpy
+            ok = math.isfinite(v) if isinstance(v, float | int) else np.isfinite(
+                np.asarray(v, dtype=float)).all()  # fmt: skip
+            if not ok:
+                return False
+        return True
+    except (TypeError, ValueError, OverflowError):
         return False
 
 
@@ -116,6 +123,16 @@ def predict_constant_accel(
         t_stop = np.where(a < 0.0, v / -a, np.inf)
     tt = np.minimum(t[None, :], t_stop)
     return v * tt + 0.5 * a * tt * tt, np.maximum(v + a * tt, 0.0)
+
+
+def predict_one_constant_accel(
+    speed: float, accel: float, t: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """``predict_constant_accel`` of one point mass (plain floats in, the same floats
+    out, shape (len(t),)): the car-following MPC's leader, every plan."""
+    v = max(speed, 0.0)
+    tt = np.minimum(t, v / -accel) if accel < 0.0 else t
+    return v * tt + 0.5 * accel * tt * tt, np.maximum(v + accel * tt, 0.0)
 
 
 def speed_along(
