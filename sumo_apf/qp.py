@@ -149,10 +149,7 @@ class ClarabelQp:
         n_eq: int = 0,
         settings: clarabel.DefaultSettings | None = None,
     ) -> None:
-        self._P = sp.triu(sp.csc_matrix(P), format="csc")
-        self._P.sort_indices()
-        self._A = sp.csc_matrix(A)
-        self._A.sort_indices()
+        self._P, self._A = patterns(P, A)
         self.n = self._P.shape[0]
         self.m = self._A.shape[0]
         self.n_eq = n_eq
@@ -236,10 +233,7 @@ class DaqpQp:
         iter_limit: int = 1000,
         eliminate: np.ndarray | None = None,
     ) -> None:
-        self._P = sp.triu(sp.csc_matrix(P), format="csc")
-        self._P.sort_indices()
-        self._A = sp.csc_matrix(A)
-        self._A.sort_indices()
+        self._P, self._A = patterns(P, A)
         self.n, self.m, self.n_eq = self._P.shape[0], self._A.shape[0], int(n_eq)
         self._settings = settings
         self._use_fallback = fallback
@@ -471,6 +465,16 @@ def make_qp(
     if check_solver(solver) == "clarabel":
         return ClarabelQp(P, A, n_eq, settings)
     return DaqpQp(P, A, n_eq, settings, **daqp_options)
+
+
+def patterns(P: sp.spmatrix, A: sp.spmatrix) -> tuple[sp.csc_matrix, sp.csc_matrix]:
+    """(P's upper triangle, A) in sorted CSC, as every solver here holds them: the order
+    of their ``data`` is the order new numbers are given in."""
+    P_upper = sp.triu(sp.csc_matrix(P), format="csc")
+    P_upper.sort_indices()
+    A = sp.csc_matrix(A)
+    A.sort_indices()
+    return P_upper, A
 
 
 def csc_entries(pattern: sp.csc_matrix) -> tuple[np.ndarray, np.ndarray]:

@@ -26,7 +26,7 @@ from sumo_apf.planning.speed_qp import (
     predict_one_constant_accel,
     solver_settings,
 )
-from sumo_apf.qp import QpResult, RowBlocks, entry_positions, make_qp
+from sumo_apf.qp import RowBlocks, entry_positions, make_qp, patterns
 
 _FOLLOW_ONLY = ("clear_up", "clear_down", "gap", "ttc")  # rows switched off when cruising
 
@@ -77,18 +77,20 @@ class CarFollowingMpc:
         self._rows = _car_following_rows(self._z, self._z.dynamics(self._A_d, B_d, hold),
                                          self._th, params)  # fmt: skip
         P, A, n_eq = self._cost(), self._rows.matrix(), self._rows.n_eq
+        P_pat, A_pat = patterns(P, A)  # the data order of the modes' numbers
+        # One persistent solver per mode, never switched: a switch rebuilt the condensed
+        # problem (a vehicle in traffic switches every few plans) and lost the warm start.
         # The paper's QP takes DAQP's infeasibility verdict as it is: the relaxed QP
         # (same optimum whenever the paper's has one) is the fallback, not clarabel.
-        self._qp = make_qp(self.solver, P, A, n_eq, solver_settings(), fallback=False)
-        self._mode_data()
-        # the relaxed QP is always a following one: its P holds the following weights
-        P_follow = self._qp.P_pattern.copy()
-        P_follow.data = self._modes["hard"][0].copy()
-        self._relaxed = make_qp(self.solver, P_follow, A, n_eq, solver_settings())
+        self._qp = {}
+        for mode, (P_data, A_data) in self._mode_data(P_pat, A_pat).items():
+            P_mode, A_mode = P_pat.copy(), A_pat.copy()
+            P_mode.data, A_mode.data = P_data, A_data
+            self._qp[mode] = make_qp(self.solver, P_mode, A_mode, n_eq, solver_settings(),
+                                     fallback=mode == "relaxed")  # fmt: skip
         self._b = self._constant_b()
         self._q = np.zeros(self._z.size)
         self._q[self._z.extra()] = params.cf_slack_linear_weight
-        self._loaded: str | None = None  # the mode whose P and A the solver holds
 
     def _cost(self) -> sp.csc_matrix:
         """P's pattern: every state's diagonal entry (values per mode), the jerk block on
@@ -103,11 +105,13 @@ class CarFollowingMpc:
             format="csc",
         )
 
-    def _mode_data(self) -> None:
+    def _mode_data(
+        self, P_pat: sp.csc_matrix, A_pat: sp.csc_matrix
+    ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         """(P, A) data of following with the safety rows hard (the paper's), of cruising
-        (omega_Dd = 0, follow rows off) and of approaching (cruise's P, following's
-        hard A); A as built is the relaxed one."""
-        p, P_pat, A_pat, rows = self.params, self._qp.P_pattern, self._qp.A_pattern, self._rows
+        (omega_Dd = 0, follow rows off), of approaching (cruise's P, following's hard A)
+        and of following with the safety rows relaxed (A as built)."""
+        p, rows = self.params, self._rows
         idx_d = 2 * np.arange(self.n)  # Dds_k (diagonal of the state block)
         pos_d = entry_positions(P_pat, idx_d, idx_d)
         pos_v = entry_positions(P_pat, idx_d + 1, idx_d + 1)
@@ -122,8 +126,9 @@ class CarFollowingMpc:
             A_hard[rows.entry_positions(A_pat, name, k, eps)] = 0.0
         A_cruise = A_pat.data.copy()
         A_cruise[rows.data_positions(A_pat, *_FOLLOW_ONLY)] = 0.0
-        self._modes = {"hard": (P_follow, A_hard), "cruise": (P_cruise, A_cruise),
-                       "approach": (P_cruise, A_hard)}  # fmt: skip
+        A_relaxed = A_pat.data.copy()
+        return {"hard": (P_follow, A_hard), "cruise": (P_cruise, A_cruise),
+                "approach": (P_cruise, A_hard), "relaxed": (P_follow, A_relaxed)}  # fmt: skip
 
     def _constant_b(self) -> np.ndarray:
         p, rows = self.params, self._rows
@@ -247,11 +252,12 @@ class CarFollowingMpc:
         # plan never has to reverse to honour the jerk limit.
         a_prev = max(a_prev, -math.sqrt(self.params.cf_max_jerk * max(v_ego, 0.0)))
         q, b = self._vectors(v_ego, a_prev, gap, s_obs, v_obs, v_cap, mode)
-        res = self._solve_mode(q, b, mode)
+        res = self._qp[mode].solve(q, b)
+        self.qp_fallbacks += res.fallback
         solve_time = res.solve_time
         if mode != "cruise" and not res.ok and res.status != "NonFinite":
             self.safety_relaxed += 1
-            res = self._relaxed.solve(q, b)
+            res = self._qp["relaxed"].solve(q, b)
             self.qp_fallbacks += res.fallback
             solve_time += res.solve_time
         if not res.ok:
@@ -264,18 +270,6 @@ class CarFollowingMpc:
         s[0] = 0.0
         np.cumsum(v[:-1] * dt + 0.5 * a * dt * dt, out=s[1:])
         return SpeedPlan(self.t.copy(), s, v, a, res.status, solve_time, True, res.fallback)
-
-    def _solve_mode(self, q: np.ndarray, b: np.ndarray, mode: str) -> QpResult:
-        if mode == self._loaded:
-            P_data = A_data = None  # unchanged: an update is paid per entry (README)
-        else:
-            P_data, A_data = self._modes[mode]
-            self._loaded = None  # unknown until the update below has surely happened
-        res = self._qp.solve(q, b, P_data=P_data, A_data=A_data)
-        self.qp_fallbacks += res.fallback
-        if res.status != "NonFinite":  # (non-finite data never reach the solver)
-            self._loaded = mode
-        return res
 
 
 def _car_following_rows(
