@@ -297,7 +297,7 @@ class DaqpQp:
             self._warm = False
             return self._fall_back(q, b, flag, iters, t0)
         active_in = lam != 0.0
-        self._sense[:] = np.where(active_in, _DAQP_ACTIVE, 0)
+        self._sense[:] = active_in  # _DAQP_ACTIVE (1) where active, 0 elsewhere
         self._warm = True
         if not self.n_eq:
             x, active = u, active_in

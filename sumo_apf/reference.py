@@ -48,6 +48,15 @@ class Gradient:
         return out
 
 
+def _unwrap(angle: np.ndarray) -> np.ndarray:
+    """``np.unwrap`` of a path's heading: where no step jumps by more than pi (nearly
+    every plan) the angles as they are, which is np.unwrap's answer too, in three numpy
+    calls instead of a dozen; else np.unwrap itself."""
+    if angle.size < 2 or np.abs(np.diff(angle)).max() <= np.pi:
+        return angle
+    return np.unwrap(angle)
+
+
 @dataclass(frozen=True)
 class PlanInfo:
     """What the planner did this cycle, for the logs."""
@@ -89,7 +98,7 @@ class ReferenceTrajectory:
         gradient = Gradient(s)
         dx, dy = gradient(x), gradient(y)
         ddx, ddy = gradient(dx), gradient(dy)
-        yaw = np.unwrap(np.arctan2(dy, dx))
+        yaw = _unwrap(np.arctan2(dy, dx))
         curvature = (dx * ddy - dy * ddx) / np.maximum(np.hypot(dx, dy), 1e-9) ** 3
         speed = np.broadcast_to(np.asarray(speed, float), s.shape).copy()
         return cls(

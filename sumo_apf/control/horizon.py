@@ -7,6 +7,8 @@ Both are built without a loop over the horizon.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 
@@ -14,7 +16,7 @@ def matrix_powers(M: np.ndarray, n: int) -> np.ndarray:
     """(n + 1, k, k) stack of M^0 .. M^n by doubling: M^(m+1..2m) = M^(1..m) M^m, so
     ceil(log2 n) batched products instead of n sequential ones."""
     out = np.empty((n + 1,) + M.shape)
-    out[0] = np.eye(M.shape[0])
+    out[0] = _identity(M.shape[0])
     if n >= 1:
         out[1] = M
     m = 1
@@ -23,6 +25,14 @@ def matrix_powers(M: np.ndarray, n: int) -> np.ndarray:
         out[m + 1 : m + 1 + k] = out[1 : 1 + k] @ out[m]
         m += k
     return out
+
+
+@functools.cache
+def _identity(k: int) -> np.ndarray:
+    """M^0, built once per size (np.eye costs as much as two of the products)."""
+    eye = np.eye(k)
+    eye.flags.writeable = False
+    return eye
 
 
 def held_input_map(n: int, n_moves: int) -> np.ndarray:

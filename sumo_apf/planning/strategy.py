@@ -205,7 +205,7 @@ class ApfPlanner:
             if is_target and is_lane_end(leader.id):
                 speed = self._approach_speed(ego, traffic, leader, desired, lanes)
             else:
-                speed = self._follow_speed(ego, leader)
+                speed = self._follow_speed(ego, leader, desired)
         mode = "follow" if is_target else "keep"
         info = PlanInfo(speed.status, fallback=not speed.ok)
         target = leader.id if is_target else ""
@@ -448,8 +448,13 @@ class ApfPlanner:
         stop = ego.speed**2 / (2.0 * self.cfg.speed.lc_max_decel)
         return gap - self.cfg.road.lane_end_wait_room >= stop
 
-    def _follow_speed(self, ego: EgoObservation, leader: Leader | None) -> SpeedPlan:
-        desired = self.road.speed.desired(ego.s, self.lane, self.cfg.ego.desired_speed)
+    def _follow_speed(
+        self, ego: EgoObservation, leader: Leader | None, desired: float | None = None
+    ) -> SpeedPlan:
+        """Follow ``leader`` (cruise without one) at most at ``desired`` [m/s], by default
+        the road's desired speed in the ego's lane."""
+        if desired is None:
+            desired = self.road.speed.desired(ego.s, self.lane, self.cfg.ego.desired_speed)
         if leader is None:
             return self.car_following.cruise(ego.speed, ego.accel, desired)
         if self.predicted is None:
