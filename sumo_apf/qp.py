@@ -20,12 +20,13 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cache, cached_property
 
 import clarabel
 import daqp
 import numpy as np
 import scipy.sparse as sp
+from threadpoolctl import ThreadpoolController
 
 SOLVERS = ("daqp", "clarabel")
 
@@ -345,10 +346,14 @@ class DaqpQp:
             return
         E = self._eq.fill(self._A_data).toarray()
         E_e, E_u = E[:, self._elim], E[:, self._keep]
-        pivots = np.abs(np.linalg.qr(E_e, mode="r").diagonal())
-        if pivots.min() <= _SINGULAR_PIVOT * max(pivots.max(), 1e-300):
-            raise ValueError("the eliminated columns of the equality rows are singular")
-        inv = np.linalg.inv(E_e)
+        # One BLAS thread: a threaded inverse spins against whatever else runs (with the
+        # other core busy, 100 x 100 took 50 ms instead of 0.5; each vehicle taken over
+        # builds several of these).
+        with _blas_controller().limit(limits=1, user_api="blas"):
+            pivots = np.abs(np.linalg.qr(E_e, mode="r").diagonal())
+            if pivots.min() <= _SINGULAR_PIVOT * max(pivots.max(), 1e-300):
+                raise ValueError("the eliminated columns of the equality rows are singular")
+            inv = np.linalg.inv(E_e)
         T = np.zeros((self.n, self._keep.size))
         T[self._keep, np.arange(self._keep.size)] = 1.0
         T[self._elim] = -inv @ E_u
@@ -422,6 +427,12 @@ class DaqpQp:
             res = self._clarabel.solve(q, b, P_data=self._P_data, A_data=self._A_data)
         return QpResult(res.x, res.status, time.perf_counter() - t0,
                         iterations + res.iterations, "clarabel", None, True)  # fmt: skip
+
+
+@cache
+def _blas_controller() -> ThreadpoolController:
+    """The process's BLAS thread pools, found once (2 ms; a limit on them then 0.15)."""
+    return ThreadpoolController()
 
 
 class _RowMap:
