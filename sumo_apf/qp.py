@@ -288,7 +288,8 @@ class DaqpQp:
         else:
             self._load_dense(P_data, A_data, *dense)
         q, b = np.asarray(q, float), np.asarray(b, float)
-        f, b_c = self._vectors(q, b)
+        shift = self._S @ b[: self.n_eq] if self.n_eq else None
+        f, b_c = self._vectors(q, b, shift)
         flag, u, iters, lam = self._daqp(f, b_c)
         if flag < 0 and self._warm:  # a stale active set can be inconsistent: cold start
             self._warm = False
@@ -300,10 +301,10 @@ class DaqpQp:
         active_in = lam != 0.0
         self._sense[:] = active_in  # _DAQP_ACTIVE (1) where active, 0 elsewhere
         self._warm = True
-        if not self.n_eq:
+        if shift is None:
             x, active = u, active_in
         else:
-            x = self._T @ u + self._S @ b[: self.n_eq]
+            x = self._T @ u + shift
             active = np.concatenate([np.ones(self.n_eq, bool), active_in])
         return QpResult(x, _DAQP_STATUS.get(flag, "Solved"), time.perf_counter() - t0, iters,
                         self.solver, active)  # fmt: skip
@@ -369,26 +370,29 @@ class DaqpQp:
             if self._T is None:
                 self._H = P.toarray()
             else:
-                self._H = self._T.T @ (P @ self._T)
-                # f = T'(P S b_eq + q): dense maps, a sparse product costs ten times more
-                self._f_of_beq = self._T.T @ (P @ self._S)
-                self._f_of_q = np.ascontiguousarray(self._T.T)
+                PT = np.asarray(P @ self._T)
+                self._H = self._T.T @ PT
+                # f = T'(P shift + q) through dense T'P (P is symmetric) and T': a sparse
+                # product per solve cost ten times a dense one
+                self._TtP = np.ascontiguousarray(PT.T)
+                self._Tt = np.ascontiguousarray(self._T.T)
         if self._Ac is None:
             A_in = self._in.fill(self._A_data)
             if self._T is None:
                 A_c = A_in.toarray()
             else:
                 A_c = np.asarray(A_in @ self._T)
-                self._b_of_beq = np.asarray(A_in @ self._S)  # b_c = b_in - A_in S b_eq
+                self._A_in = A_in.toarray()  # b_c = b_in - A_in shift, dense (as T'P)
             self._used = np.any(A_c != 0.0, axis=1)
             self._Ac = np.ascontiguousarray(A_c[self._used])
 
-    def _vectors(self, q: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(f, upper bounds) of the condensed problem."""
-        if not self.n_eq:
+    def _vectors(
+        self, q: np.ndarray, b: np.ndarray, shift: np.ndarray | None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(f, upper bounds) of the condensed problem (x = T u + shift)."""
+        if shift is None:
             return q, b
-        b_eq = b[: self.n_eq]
-        return self._f_of_beq @ b_eq + self._f_of_q @ q, b[self.n_eq :] - self._b_of_beq @ b_eq
+        return self._TtP @ shift + self._Tt @ q, b[self.n_eq :] - self._A_in @ shift
 
     def _daqp(self, f: np.ndarray, upper: np.ndarray) -> tuple[int, np.ndarray, int, np.ndarray]:
         """(exit flag, u, iterations, multipliers of every row) of one DAQP solve, warm
