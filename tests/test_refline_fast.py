@@ -73,3 +73,23 @@ def test_projection_is_bitwise_the_reference(seed):
         np.testing.assert_array_equal(got, want)
     sw, dw = line.to_frenet_window(x.reshape(-1, 1), y.reshape(-1, 1), lo[:, None], hi[:, None])
     assert sw.shape == (n, 1) and dw.shape == (n, 1)
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_few_points_plain_float_path_is_bitwise_the_reference(seed):
+    """Up to R._SCALAR_POINTS points take the plain-float loop: the same floats."""
+    rng = np.random.default_rng(100 + seed)
+    line = _random_line(rng)
+    n = int(rng.integers(0, R._SCALAR_POINTS + 1))
+    s_true = rng.uniform(-20.0, line.length + 20.0, n)
+    x, y = line.to_cartesian(np.clip(s_true, 0, line.length), rng.uniform(-8, 8, n))
+    lo, hi = s_true - rng.uniform(0, 20, n), s_true + rng.uniform(-5, 20, n)  # hi < lo too
+    for got, want in zip(line.to_frenet_window(x, y, lo, hi),
+                         _reference_window(line, x, y, lo, hi), strict=True):  # fmt: skip
+        assert got.dtype == want.dtype and got.shape == want.shape
+        np.testing.assert_array_equal(got, want)
+    if n:  # scalars and broadcasting through the same path
+        got = line.to_frenet_window(x[0], y[0], lo[0], hi)
+        want = _reference_window(line, x[0], y[0], lo[0], hi)
+        for g, w in zip(got, want, strict=True):
+            np.testing.assert_array_equal(g, w)
