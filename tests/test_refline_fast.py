@@ -77,7 +77,7 @@ def test_projection_is_bitwise_the_reference(seed):
 
 @pytest.mark.parametrize("seed", range(30))
 def test_few_points_plain_float_path_is_bitwise_the_reference(seed):
-    """Up to R._SCALAR_POINTS points take the plain-float loop: the same floats."""
+    """Up to R._SCALAR_POINTS points take the plain-float Newton loop: the same floats."""
     rng = np.random.default_rng(100 + seed)
     line = _random_line(rng)
     n = int(rng.integers(0, R._SCALAR_POINTS + 1))

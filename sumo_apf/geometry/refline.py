@@ -25,8 +25,8 @@ _MAX_KNOT_SPACING = 2.0  # [m] knot spacing on such segments, so the spline does
 _TABLE_SPACING = 1.0  # [m] spacing of the lookup table that seeds the projection
 _NEWTON_ITERATIONS = 8  # at most; from a seed within half a table step 3 usually suffice
 _NEWTON_TOLERANCE = 1e-9  # [m] stop when every Newton step is smaller
-# [-] to_frenet_window of up to this many points (a tick's neighbours) loops in plain
-# floats: numpy's per-call overhead dominates on a few points; more go through arrays
+# [-] to_frenet_window's Newton iterations of up to this many points (a tick's
+# neighbours) loop in plain floats: numpy's per-call overhead dominates on a few points
 _SCALAR_POINTS = 16
 _REPARAM_ITERATIONS = 3  # chord -> arc-length parameter; 3 passes give |c'| = 1 to ~1e-9
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(8)
@@ -185,7 +185,6 @@ class ReferenceLine:
         self._last_row = len(self._s_table) - 1
         self._tree = cKDTree(self._table_xy)
         self._s_table_list = self._s_table.tolist()
-        self._table_x_list, self._table_y_list = self._table_x.tolist(), self._table_y.tolist()
 
     # ---- scalar fast paths (one point, plain floats; same arithmetic as the arrays')
 
@@ -223,9 +222,6 @@ class ReferenceLine:
             args = np.broadcast_arrays(*args)
             shape = args[0].shape
         px, py, lo, hi = (a.ravel() for a in args)  # 1-D: cheap indexing
-        if px.size <= _SCALAR_POINTS:
-            s, d = self._window_scalar(px.tolist(), py.tolist(), lo.tolist(), hi.tolist())
-            return s.reshape(shape), d.reshape(shape)
         top = self.length
         lo, hi = np.minimum(np.maximum(lo, 0.0), top), np.minimum(np.maximum(hi, 0.0), top)
         i0 = np.floor(lo / _TABLE_SPACING).astype(int)
@@ -234,26 +230,18 @@ class ReferenceLine:
         idx = np.minimum(np.minimum(i0[:, None] + np.arange(width), i1[:, None]), self._last_row)
         dist = (self._table_x[idx] - px[:, None]) ** 2 + (self._table_y[idx] - py[:, None]) ** 2
         s = self._s_table[idx[np.arange(len(idx)), dist.argmin(-1)]]
-        s, d = self._newton(np.stack([px, py], axis=-1), s, lo, hi)
+        if len(s) <= _SCALAR_POINTS:
+            s, d = self._newton_plain(px.tolist(), py.tolist(), s.tolist(), lo.tolist(),
+                                      hi.tolist())  # fmt: skip
+        else:
+            s, d = self._newton(np.stack([px, py], axis=-1), s, lo, hi)
         return s.reshape(shape), d.reshape(shape)
 
-    def _window_scalar(self, px: list, py: list, lo: list, hi: list):
-        """``to_frenet_window`` of a few points in plain floats: the same seeds, the same
-        Newton arithmetic and the same number of iterations for every point (the arrays'
-        loop runs until all have converged), so the same floats as the array path."""
-        top, last = self.length, self._last_row
-        table_x, table_y, table_s = self._table_x_list, self._table_y_list, self._s_table_list
-        n = len(px)
-        s = [0.0] * n
-        for i in range(n):  # the table row nearest the point within its window (first of ties)
-            a, b = min(max(lo[i], 0.0), top), min(max(hi[i], 0.0), top)
-            lo[i], hi[i] = a, b
-            i0 = math.floor(a / _TABLE_SPACING)
-            i1 = min(max(math.ceil(b / _TABLE_SPACING), i0), last)
-            x, y = px[i], py[i]
-            rows = zip(table_x[i0 : i1 + 1], table_y[i0 : i1 + 1], strict=True)
-            dist = [(u - x) * (u - x) + (v - y) * (v - y) for u, v in rows]
-            s[i] = table_s[i0 + dist.index(min(dist))]
+    def _newton_plain(self, px: list, py: list, s: list, lo: list, hi: list):
+        """``_newton`` of a few points in plain floats: the same arithmetic, and every
+        point iterated as often as the arrays' loop does (until all have converged), so
+        the same floats."""
+        n = len(s)
         all_scalar = self._curve.all_scalar
         for _ in range(_NEWTON_ITERATIONS):
             converged = True
