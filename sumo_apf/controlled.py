@@ -316,8 +316,8 @@ class ControlledVehicle:
         the outcome monitor; SUMO's own driving has no plant, so no control figures."""
         layout, s, d = self.route.layout, self.s, self.d
         lane = layout.nearest_lane_at(s, d)
-        half_lane = 0.5 * float(layout.width(s, lane))
-        off_road = float(layout.off_road(s, d))
+        half_lane = 0.5 * layout.width_at(s, lane)
+        off_road = layout.off_road_at(s, d)
         plant = getattr(self.ego, "plant", None)
         if plant is None:
             return off_road, half_lane, 0.0, 0.0, self.ego.pose.speed

@@ -13,6 +13,7 @@ from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
 
 _LOCATE_WINDOW = 15.0  # [m] around the lane-mapped s in which a neighbour is projected
+_PLAIN_VEHICLES = 16  # [-] up to this many, the lanes are looked up in plain Python
 
 
 @dataclass(frozen=True)
@@ -117,6 +118,12 @@ def place_on_road(
     x, y = det.x, det.y
     s_est, lane, feeder = corridor.locate(list(det.lane_ids), det.lane_pos, s_ego)
     on = lane >= 0
+    if on.all() and not feeder.any():  # the common case, without the masks: the same floats
+        s, d = line.to_frenet_window(x, y, s_est - _LOCATE_WINDOW, s_est + _LOCATE_WINDOW)
+        lane = _lane_held(layout, s, d, lane)
+        return Neighbours(
+            det.ids, x, y, det.yaw, det.speed, det.accel, det.length, det.width, s, d, lane
+        )
     s, d = np.empty_like(x), np.empty_like(x)
     off = ~on
     if off.any():  # other roads: for contacts and logs only (the rest is set below)
@@ -127,12 +134,7 @@ def place_on_road(
             x[mine], y[mine], s_est[mine] - _LOCATE_WINDOW, s_est[mine] + _LOCATE_WINDOW
         )
         s[mine], d[mine] = s_w, d_w
-        # The lane nearest to d (a car changing lanes), where the layout has its own lane
-        # at s: within the first metre of a section it may not yet, and the nearest
-        # lane present then was one 6 m away (SUMO's ramp: a main-road car counted in
-        # the ego's acceleration lane for one cycle, and the ego's merge flip-flopped).
-        own = lane[mine]
-        lane[mine] = np.where(layout.has_lane(s_w, own), layout.nearest_lane(s_w, d_w), own)
+        lane[mine] = _lane_held(layout, s_w, d_w, lane[mine])
     if feeder.any():  # not on the road yet: where it will enter, on the lane it joins
         s[feeder] = s_est[feeder]
         # d of the lane it joins where that lane begins (it need not exist at s yet)
@@ -140,6 +142,21 @@ def place_on_road(
     return Neighbours(
         det.ids, x, y, det.yaw, det.speed, det.accel, det.length, det.width, s, d, lane
     )
+
+
+def _lane_held(layout: LaneLayout, s: np.ndarray, d: np.ndarray, own: np.ndarray) -> np.ndarray:
+    """The lane nearest to d (a car changing lanes), where the layout has its own lane at
+    s: within the first metre of a section it may not yet, and the nearest lane present
+    then was one 6 m away (SUMO's ramp: a main-road car counted in the ego's acceleration
+    lane for one cycle, and the ego's merge flip-flopped)."""
+    if len(own) > _PLAIN_VEHICLES:
+        return np.where(layout.has_lane(s, own), layout.nearest_lane(s, d), own)
+    # a tick's few neighbours: the layout's plain-float lookups (the same lanes)
+    return np.array(
+        [layout.nearest_lane_at(a, b) if layout.has_lane_at(a, k) else k
+         for a, b, k in zip(s.tolist(), d.tolist(), own.tolist(), strict=True)],
+        dtype=own.dtype,
+    )  # fmt: skip
 
 
 @dataclass(frozen=True)

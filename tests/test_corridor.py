@@ -89,3 +89,27 @@ def test_a_car_on_a_lane_the_layout_does_not_have_yet_keeps_its_own_lane():
     placed = place_on_road(det, line, layout, corridor, 90.0)
     assert placed.lane.tolist() == [2, 2]
     assert placed.s == pytest.approx([99.5, 110.0])
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_locate_of_a_few_vehicles_is_identical_to_the_loop(seed):
+    """Up to corridor._PLAIN_VEHICLES take the plain-float loop: the same arrays."""
+    from sumo_apf.geometry import corridor as C  # noqa: N812
+
+    rng = np.random.default_rng(1000 + seed)
+    corridor = _random_corridor(rng)
+    known = sorted(corridor.lane_ids())
+    n = int(rng.integers(0, C._PLAIN_VEHICLES + 1))
+    ids = [known[rng.integers(len(known))] if rng.random() < 0.8 else "other_0"
+           for _ in range(n)]  # fmt: skip
+    pos = rng.uniform(-10.0, 300.0, n)
+    for i in range(n):
+        st = corridor.stretches(ids[i])
+        if st and rng.random() < 0.4:  # exact knots, first and last included
+            pos[i] = rng.choice(st[int(rng.integers(len(st)))].pos)
+    s_near = float(rng.uniform(0.0, 900.0))
+    got = corridor.locate(ids, pos, s_near)
+    want = _reference_locate(corridor, ids, pos, s_near)
+    for g, w in zip(got, want, strict=True):
+        np.testing.assert_array_equal(g, w)
+        assert g.dtype == w.dtype and g.shape == w.shape

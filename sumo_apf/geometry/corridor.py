@@ -8,9 +8,15 @@ position to s, not from a projection that could land on another road passing nea
 
 from __future__ import annotations
 
+import math
+from bisect import bisect_right
 from dataclasses import dataclass
 
 import numpy as np
+
+# [-] up to this many vehicles, locate loops in plain floats over per-lane-id lists:
+# numpy's per-call overhead dominates on a tick's few neighbours
+_PLAIN_VEHICLES = 16
 
 
 @dataclass(frozen=True)
@@ -54,6 +60,8 @@ class Corridor:
         lane index, feeder mask). Off the corridor: s NaN, lane -1. Where a lane is
         visited twice, the stretch nearest ``s_near`` [m] (the ego's s) is taken (the
         first one on a tie)."""
+        if len(lane_ids) <= _PLAIN_VEHICLES:
+            return self._locate_plain(lane_ids, lane_pos, s_near)
         tab = self._tables
         row = np.fromiter((tab.row.get(lid, -1) for lid in lane_ids), int, len(lane_ids))
         n = len(row)
@@ -77,6 +85,45 @@ class Corridor:
         lane[on] = tab.lane[best]
         feeder[on] = tab.feeder[best]
         return s, lane, feeder
+
+    def _locate_plain(self, lane_ids, lane_pos, s_near: float):
+        """``locate`` vehicle by vehicle in plain floats: the same interpolation
+        arithmetic and choice of stretch, so the same arrays."""
+        by_id = self._tables.plain
+        n = len(lane_ids)
+        s, lane, feeder = [math.nan] * n, [-1] * n, [False] * n
+        for i, (lid, x) in enumerate(zip(lane_ids, np.asarray(lane_pos, float).tolist(),
+                                         strict=True)):  # fmt: skip
+            options = by_id.get(lid)
+            if options is None:
+                continue
+            if len(options) == 1:
+                best, s[i] = options[0], options[0].interp(x)
+            else:  # the stretch nearest s_near, the first on a tie (np.argmin's)
+                cand = [st.interp(x) for st in options]
+                k = min(range(len(cand)), key=lambda j: abs(cand[j] - s_near))
+                best, s[i] = options[k], cand[k]
+            lane[i], feeder[i] = best.lane, best.feeder
+        return np.array(s), np.array(lane, dtype=int), np.array(feeder, dtype=bool)
+
+
+@dataclass(frozen=True)
+class _PlainStretch:
+    """One stretch's samples as plain-float lists (``_StretchTables.interp`` on one)."""
+
+    pos: list[float]
+    s: list[float]
+    slope: list[float]
+    lane: int
+    feeder: bool
+
+    def interp(self, x: float) -> float:
+        pos = self.pos
+        if x < pos[0]:
+            return self.s[0]
+        xc = min(x, pos[-1])
+        j = bisect_right(pos, xc) - 1  # the last sample at or before xc (searchsorted's)
+        return self.slope[j] * (xc - pos[j]) + self.s[j]
 
 
 class _StretchTables:
@@ -117,6 +164,16 @@ class _StretchTables:
             self.slope[inner] = (self.s[nxt] - self.s[inner]) / (self.pos[nxt] - self.pos[inner])
         # complex keys sort by (stretch, pos): one searchsorted finds every segment
         self.keys = np.repeat(np.arange(len(sizes)), sizes) + 1j * self.pos
+        # per lane id, its stretches' samples as lists for Corridor._locate_plain
+        self.plain: dict[str, list[_PlainStretch]] = {}
+        k = 0
+        for lid, options in by_id.items():
+            for ln in options:
+                sl = slice(first[k], last[k] + 1)
+                self.plain.setdefault(lid, []).append(_PlainStretch(
+                    self.pos[sl].tolist(), self.s[sl].tolist(), self.slope[sl].tolist(),
+                    int(ln.lane), bool(ln.feeder)))  # fmt: skip
+                k += 1
 
     def interp(self, k: np.ndarray, x: np.ndarray) -> np.ndarray:
         """[m] s at lane position ``x`` on stretch ``k`` (broadcast together)."""

@@ -76,6 +76,8 @@ class LaneLayout:
         # Plain-float copies for the scalar fast paths (one s per call, as in a tick).
         self._starts_list = starts.tolist()
         self._centres_lists = [self._centres[i].tolist() for i in range(len(sections))]
+        self._widths_lists = [self._widths[i].tolist() for i in range(len(sections))]
+        self._lo_list, self._hi_list = self._lo.tolist(), self._hi.tolist()
 
     def _section_at(self, s: float) -> int:
         return min(max(bisect_right(self._starts_list, s) - 1, 0), len(self.sections) - 1)
@@ -84,6 +86,25 @@ class LaneLayout:
         """[m] ``centres(s)[lane]`` of one s as a float (NaN where the lane does not exist)."""
         row = self._centres_lists[self._section_at(s)]
         return row[lane] if 0 <= lane < len(row) else math.nan
+
+    def has_lane_at(self, s: float, lane: int) -> bool:
+        """``has_lane(s, lane)`` of one s, as a bool."""
+        i = self._section_at(s)
+        return self._lo_list[i] <= lane <= self._hi_list[i]
+
+    def width_at(self, s: float, lane: int) -> float:
+        """``width(s, lane)`` of one s, as a float."""
+        i = self._section_at(s)
+        return self._widths_lists[i][min(max(lane, self._lo_list[i]), self._hi_list[i])]
+
+    def off_road_at(self, s: float, d: float) -> float:
+        """``off_road(s, d)`` of one point, as a float (the same arithmetic)."""
+        i = self._section_at(s)
+        centres, widths = self._centres_lists[i], self._widths_lists[i]
+        lo, hi = self._lo_list[i], self._hi_list[i]
+        right = centres[lo] - 0.5 * widths[lo]
+        left = centres[hi] + 0.5 * widths[hi]
+        return max(max(right - d, d - left), 0.0)
 
     def nearest_lane_at(self, s: float, d: float) -> int:
         """``nearest_lane(s, d)`` of one point, as an int."""
