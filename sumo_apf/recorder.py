@@ -92,7 +92,13 @@ class ColumnLog:
 
     def extend(self, **columns: Any) -> None:
         """Several rows at once; each value an array (or a scalar broadcast to the rows)."""
-        n = max((np.size(v) for v in columns.values() if np.ndim(v) > 0), default=0)
+        n = 0  # the longest array's length; arrays read directly (np.size / np.ndim's
+        for v in columns.values():  # wrappers cost more than the stores on a tick's rows)
+            if isinstance(v, np.ndarray):
+                if v.ndim > 0:
+                    n = max(n, v.size)
+            elif np.ndim(v) > 0:
+                n = max(n, np.size(v))
         if n == 0:
             return
         self._reserve(n)

@@ -82,7 +82,11 @@ class _PiecewiseCubic:
 
     def all_scalar(self, u: float) -> tuple[float, float, float, float, float, float]:
         """(x, y, x', y', x'', y'') at scalar u, in plain floats."""
-        t, (a3, a2, a1, a0, b3, b2, b1, b0) = self.piece(u)
+        # piece() inlined: this runs a few times per neighbour and Newton step
+        breaks = self._breaks_list
+        i = min(max(bisect_right(breaks, u) - 1, 0), self._n_pieces - 1)
+        t = u - breaks[i]
+        a3, a2, a1, a0, b3, b2, b1, b0 = self._coef[i]
         return (
             ((a3 * t + a2) * t + a1) * t + a0,
             ((b3 * t + b2) * t + b1) * t + b0,
