@@ -25,6 +25,9 @@ _MAX_KNOT_SPACING = 2.0  # [m] knot spacing on such segments, so the spline does
 _TABLE_SPACING = 1.0  # [m] spacing of the lookup table that seeds the projection
 _NEWTON_ITERATIONS = 8  # at most; from a seed within half a table step 3 usually suffice
 _NEWTON_TOLERANCE = 1e-9  # [m] stop when every Newton step is smaller
+# [-] to_frenet_window's Newton iterations of up to this many points (a tick's
+# neighbours) loop in plain floats: numpy's per-call overhead dominates on a few points
+_SCALAR_POINTS = 16
 _REPARAM_ITERATIONS = 3  # chord -> arc-length parameter; 3 passes give |c'| = 1 to ~1e-9
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(8)
 
@@ -79,7 +82,11 @@ class _PiecewiseCubic:
 
     def all_scalar(self, u: float) -> tuple[float, float, float, float, float, float]:
         """(x, y, x', y', x'', y'') at scalar u, in plain floats."""
-        t, (a3, a2, a1, a0, b3, b2, b1, b0) = self.piece(u)
+        # piece() inlined: this runs a few times per neighbour and Newton step
+        breaks = self._breaks_list
+        i = min(max(bisect_right(breaks, u) - 1, 0), self._n_pieces - 1)
+        t = u - breaks[i]
+        a3, a2, a1, a0, b3, b2, b1, b0 = self._coef[i]
         return (
             ((a3 * t + a2) * t + a1) * t + a0,
             ((b3 * t + b2) * t + b1) * t + b0,
@@ -213,9 +220,12 @@ class ReferenceLine:
 
     def to_frenet_window(self, x, y, s_lo, s_hi) -> tuple[np.ndarray, np.ndarray]:
         """[m] ``to_frenet`` with each point's s searched only within its [s_lo, s_hi]."""
-        px, py, lo, hi = np.broadcast_arrays(*(np.asarray(a, float) for a in (x, y, s_lo, s_hi)))
-        shape = px.shape
-        px, py, lo, hi = px.ravel(), py.ravel(), lo.ravel(), hi.ravel()  # 1-D: cheap indexing
+        args = [np.asarray(a, float) for a in (x, y, s_lo, s_hi)]
+        shape = args[0].shape
+        if any(a.shape != shape for a in args):
+            args = np.broadcast_arrays(*args)
+            shape = args[0].shape
+        px, py, lo, hi = (a.ravel() for a in args)  # 1-D: cheap indexing
         top = self.length
         lo, hi = np.minimum(np.maximum(lo, 0.0), top), np.minimum(np.maximum(hi, 0.0), top)
         i0 = np.floor(lo / _TABLE_SPACING).astype(int)
@@ -224,8 +234,39 @@ class ReferenceLine:
         idx = np.minimum(np.minimum(i0[:, None] + np.arange(width), i1[:, None]), self._last_row)
         dist = (self._table_x[idx] - px[:, None]) ** 2 + (self._table_y[idx] - py[:, None]) ** 2
         s = self._s_table[idx[np.arange(len(idx)), dist.argmin(-1)]]
-        s, d = self._newton(np.stack([px, py], axis=-1), s, lo, hi)
+        if len(s) <= _SCALAR_POINTS:
+            s, d = self._newton_plain(px.tolist(), py.tolist(), s.tolist(), lo.tolist(),
+                                      hi.tolist())  # fmt: skip
+        else:
+            s, d = self._newton(np.stack([px, py], axis=-1), s, lo, hi)
         return s.reshape(shape), d.reshape(shape)
+
+    def _newton_plain(self, px: list, py: list, s: list, lo: list, hi: list):
+        """``_newton`` of a few points in plain floats: the same arithmetic, and every
+        point iterated as often as the arrays' loop does (until all have converged), so
+        the same floats."""
+        n = len(s)
+        all_scalar = self._curve.all_scalar
+        for _ in range(_NEWTON_ITERATIONS):
+            converged = True
+            for i in range(n):
+                cx, cy, d1x, d1y, d2x, d2y = all_scalar(s[i])
+                ex, ey = cx - px[i], cy - py[i]
+                g = ex * d1x + ey * d1y
+                dg = (d1x * d1x + d1y * d1y) + (ex * d2x + ey * d2y)
+                step = g / dg if dg > 1e-9 else 0.0
+                s[i] = min(max(s[i] - min(max(step, -_TABLE_SPACING), _TABLE_SPACING), lo[i]),
+                           hi[i])  # fmt: skip
+                if not abs(step) < _NEWTON_TOLERANCE:
+                    converged = False
+            if converged:
+                break
+        cross, tx, ty = [0.0] * n, [0.0] * n, [0.0] * n
+        for i in range(n):
+            cx, cy, tx[i], ty[i], _, _ = all_scalar(s[i])
+            cross[i] = tx[i] * (py[i] - cy) - ty[i] * (px[i] - cx)
+        # np.hypot, not math.hypot: the two may differ in the last bit
+        return np.array(s), np.array(cross) / np.hypot(tx, ty)
 
     def _newton_point(self, x: float, y: float, s: float, lo: float, hi: float):
         all_scalar = self._curve.all_scalar
