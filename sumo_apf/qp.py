@@ -378,11 +378,7 @@ class DaqpQp:
                 self._Tt = np.ascontiguousarray(self._T.T)
         if self._Ac is None:
             A_in = self._in.fill(self._A_data)
-            if self._T is None:
-                A_c = A_in.toarray()
-            else:
-                A_c = np.asarray(A_in @ self._T)
-                self._A_in = A_in.toarray()  # b_c = b_in - A_in shift, dense (as T'P)
+            A_c = A_in.toarray() if self._T is None else np.asarray(A_in @ self._T)
             self._used = np.any(A_c != 0.0, axis=1)
             self._Ac = np.ascontiguousarray(A_c[self._used])
 
@@ -392,7 +388,9 @@ class DaqpQp:
         """(f, upper bounds) of the condensed problem (x = T u + shift)."""
         if shift is None:
             return q, b
-        return self._TtP @ shift + self._Tt @ q, b[self.n_eq :] - self._A_in @ shift
+        # A_in stays sparse: densified it cost as much per solve, 0.4 ms per new set of rows
+        # (the lane-change QP's rows change every plan) and ~1 MB per vehicle
+        return self._TtP @ shift + self._Tt @ q, b[self.n_eq :] - self._in.matrix @ shift
 
     def _daqp(self, f: np.ndarray, upper: np.ndarray) -> tuple[int, np.ndarray, int, np.ndarray]:
         """(exit flag, u, iterations, multipliers of every row) of one DAQP solve, warm

@@ -4,9 +4,11 @@ Drives every road vehicle of the dense curve (penetration 1.0) through the publi
 API (``sumo_apf.Fleet`` on libsumo), timing each SUMO step (simulationStep + fleet.step)
 and counting the vehicles driven in it, so one run sweeps from 1 vehicle up to the ~60
 the road holds. Prints, per band around 1, 10, 30 and 50 driven vehicles: median wall
-time per SUMO step and per driven vehicle, and the real-time factor of one core (steps in
-which a vehicle is taken over or released are left out: they build or retire a stack);
-and the process's resident memory every 200 steps (with a lower --penetration and a long
+time per SUMO step and per driven vehicle, the real-time factor of one core and the main
+thread's CPU time per step (``time.thread_time``: the step's own cost on a shared machine
+whose other jobs stretch the wall time). Steps in which a vehicle is taken over or
+released are left out: they build or retire a stack. And
+the process's resident memory every 200 steps (with a lower --penetration and a long
 --end vehicles come and go: it should stay flat once the road is full).
 
     python tools/bench_fleet.py [--end 240] [--repeats 1] [--json FILE]
@@ -44,17 +46,18 @@ def measure(end: float, seed: int, share: float) -> dict:
                                sumo_apf.Selection(penetration=share, seed=seed),
                                out_dir=out)  # fmt: skip
         step = libsumo.simulation.getDeltaT()
-        counts, walls, rss = [], [], []
+        counts, walls, cpus, rss = [], [], [], []
         process = psutil.Process()
         while libsumo.simulation.getTime() < end - 1e-9:
             before = (len(fleet.vehicles), len(fleet.finished))
-            c0 = time.perf_counter()
+            c0, t0 = time.perf_counter(), time.thread_time()
             libsumo.simulationStep()
             fleet.step()
-            wall = time.perf_counter() - c0
+            wall, cpu = time.perf_counter() - c0, time.thread_time() - t0
             # a step with a take-over or release also builds or retires a stack: not a tick
             if (len(fleet.vehicles), len(fleet.finished)) == before:
                 walls.append(wall)
+                cpus.append(cpu)
                 counts.append(len(fleet.active))
             if int(round(libsumo.simulation.getTime() / step)) % 200 == 0:
                 rss.append((libsumo.simulation.getTime(), len(fleet.active),
@@ -63,12 +66,13 @@ def measure(end: float, seed: int, share: float) -> dict:
         shutil.rmtree(out)
     finally:
         libsumo.close()
-    return {"step_s": step, "counts": counts, "walls": walls, "rss_mb": rss,
+    return {"step_s": step, "counts": counts, "walls": walls, "cpus": cpus, "rss_mb": rss,
             "controlled": summary["controlled_vehicles"]}  # fmt: skip
 
 
 def bands(result: dict) -> list[dict]:
     counts, walls = np.array(result["counts"]), np.array(result["walls"])
+    cpus = np.array(result["cpus"])
     rows = []
     for n in BANDS:
         tol = max(1, round(0.15 * n))
@@ -81,6 +85,7 @@ def bands(result: dict) -> list[dict]:
         rows.append({
             "vehicles": n, "steps": int(sel.sum()), "ms_per_step": ms,
             "ms_per_vehicle": ms / mean_n, "rtf": 1e3 * result["step_s"] / ms,
+            "cpu_ms_per_step": 1e3 * float(np.median(cpus[sel])),
         })  # fmt: skip
     return rows
 
@@ -98,11 +103,12 @@ def main(argv: list[str] | None = None) -> int:
     rows = bands(result)
     print(f"dense curve, penetration {args.penetration:g}, {result['controlled']} vehicles over "
           f"{args.end:g} s, SUMO step {1e3 * result['step_s']:.0f} ms")  # fmt: skip
-    print(f"{'driven':>7} {'steps':>6} {'ms/step':>8} {'ms/veh':>7} {'RTF':>6}")
+    print(f"{'driven':>7} {'steps':>6} {'ms/step':>8} {'ms/veh':>7} {'RTF':>6} {'cpu ms':>7}")
     for r in rows:
         if r["steps"]:
             print(f"{r['vehicles']:>7} {r['steps']:>6} {r['ms_per_step']:>8.2f} "
-                  f"{r['ms_per_vehicle']:>7.2f} {r['rtf']:>6.2f}")  # fmt: skip
+                  f"{r['ms_per_vehicle']:>7.2f} {r['rtf']:>6.2f} "
+                  f"{r['cpu_ms_per_step']:>7.2f}")  # fmt: skip
         else:
             print(f"{r['vehicles']:>7} {0:>6}  (never that many on the road)")
     rss = result["rss_mb"]
