@@ -96,6 +96,7 @@ class ApfPlanner:
         self.prediction = cfg.planner.prediction
         self.clock = StageClock(*PLAN_STAGES)  # [s] wall time of its path and speed parts
         self.predicted: PredictedTraffic | None = None  # this cycle's; None: "none"
+        self._path_curvature: tuple[GdmPath, np.ndarray] | None = None  # (_curvature_of)
 
     # -- perception helpers -------------------------------------------------------------
 
@@ -341,7 +342,7 @@ class ApfPlanner:
         arrived &= path.s > ego.s
         end = int(np.argmax(arrived)) + 1 if arrived.any() else len(path.s)
         end = max(end, 2)
-        curvature = path.curvature(self.road.line.curvature(path.s))[:end]
+        curvature = self._curvature_of(path)[:end]
         v_max = self.road.speed.desired(ego.s, target_lane, self.cfg.ego.desired_speed)
         v_target = None if start_speed is None else min(start_speed, v_max)
         if merge:  # a merging driver matches the flow it joins, up to the lane's limit
@@ -360,6 +361,16 @@ class ApfPlanner:
         ):
             return dataclasses.replace(speed, ok=False, status="FollowerGap")
         return speed
+
+    def _curvature_of(self, path: GdmPath) -> np.ndarray:
+        """[1/m] the path's curvature in the plane: the same in every cycle of a committed
+        change and for every gap a merge weighs (0.3-0.6 ms each time it was recomputed)."""
+        cached = self._path_curvature
+        if cached is None or cached[0] is not path:
+            curvature = path.curvature(self.road.line.curvature(path.s))
+            curvature.flags.writeable = False  # shared from cycle to cycle
+            cached = self._path_curvature = (path, curvature)
+        return cached[1]
 
     def _followers_can_stay_behind(
         self, ego, traffic, sel, behind, path: GdmPath, lane: int, speed: SpeedPlan
