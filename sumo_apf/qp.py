@@ -355,9 +355,9 @@ class DaqpQp:
             if pivots.min() <= _SINGULAR_PIVOT * max(pivots.max(), 1e-300):
                 raise ValueError("the eliminated columns of the equality rows are singular")
             inv = np.linalg.inv(E_e)
-        T = np.zeros((self.n, self._keep.size))
-        T[self._keep, np.arange(self._keep.size)] = 1.0
-        T[self._elim] = -inv @ E_u
+            T = np.zeros((self.n, self._keep.size))
+            T[self._keep, np.arange(self._keep.size)] = 1.0
+            T[self._elim] = -inv @ E_u
         S = np.zeros((self.n, self.n_eq))
         S[self._elim] = inv
         self._T, self._S = T, S

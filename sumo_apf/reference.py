@@ -53,7 +53,9 @@ def _unwrap(angle: np.ndarray) -> np.ndarray:
     every plan) the angles as they are, which is np.unwrap's answer too, in three numpy
     calls instead of a dozen; else np.unwrap itself."""
     if angle.size < 2 or np.abs(np.diff(angle)).max() <= np.pi:
-        return angle
+        out = angle + 0.0  # np.unwrap adds its 0 corrections (-0.0 becomes +0.0) ...
+        out[:1] = angle[:1]  # ... to every angle but the first
+        return out
     return np.unwrap(angle)
 
 

@@ -200,3 +200,17 @@ def test_plain_float_lane_lookups_are_the_array_ones(seed):
             assert layout.has_lane_at(s, lane) == bool(layout.has_lane(s, lane))
             if 0 <= lane < layout.max_lanes:
                 assert layout.width_at(s, lane) == float(layout.width(s, lane))
+
+
+def test_the_references_heading_unwrap_is_numpys():
+    """reference._unwrap skips np.unwrap where no step jumps by more than pi: the same
+    angles, signs of zero included, with and without jumps."""
+    from sumo_apf.reference import _unwrap
+
+    rng = np.random.default_rng(3)
+    for _ in range(500):
+        heading = np.cumsum(rng.normal(0.0, 0.6, 40))
+        wrapped = np.arctan2(np.sin(heading), np.cos(heading))
+        wrapped[rng.integers(0, 40)] = -0.0
+        got, want = _unwrap(wrapped), np.unwrap(wrapped)
+        assert np.array_equal(got, want) and np.array_equal(np.signbit(got), np.signbit(want))

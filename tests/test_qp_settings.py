@@ -210,6 +210,36 @@ def test_condensed_equalities_give_the_sparse_answer():
     np.testing.assert_allclose(a.x, c.x, atol=1e-7)
 
 
+def test_a_persistent_daqp_solver_follows_every_kind_of_data_change():
+    """One DaqpQp solved again and again while P, the inequality rows, the equality rows
+    or nothing change between solves (its condensed H, T'P and rows are rebuilt only for
+    what changed): every answer is a fresh clarabel solve's."""
+    rng = np.random.default_rng(7)
+    n, n_eq, m_in = 6, 2, 5
+    P = sp.csc_matrix(np.diag(rng.uniform(1.0, 3.0, n)) + 0.1 * np.ones((n, n)))
+    E = np.hstack([np.eye(n_eq) + 0.2 * rng.normal(size=(n_eq, n_eq)),
+                   rng.normal(size=(n_eq, n - n_eq))])  # fmt: skip
+    A = sp.csc_matrix(np.vstack([E, rng.normal(size=(m_in, n))]))
+    daqp_qp = DaqpQp(P, A, n_eq)
+    P_data, A_data = daqp_qp.P_pattern.data.copy(), daqp_qp.A_pattern.data.copy()
+    rows_of = daqp_qp.A_pattern.indices
+    for k in range(40):
+        change = k % 4  # 0: nothing, 1: P, 2: inequality rows, 3: equality rows
+        if change == 1:
+            P_data = P_data * rng.uniform(0.8, 1.25, P_data.size)
+        elif change:
+            part = rows_of >= n_eq if change == 2 else rows_of < n_eq
+            A_data = A_data.copy()
+            A_data[part] *= rng.uniform(0.9, 1.1, int(part.sum()))
+        q, b = rng.normal(size=n), np.r_[rng.normal(size=n_eq), rng.uniform(0.1, 1.0, m_in)]
+        got = daqp_qp.solve(q, b, P_data=P_data, A_data=A_data)
+        P_now, A_now = daqp_qp.P_pattern.copy(), daqp_qp.A_pattern.copy()
+        P_now.data, A_now.data = P_data, A_data
+        want = make_qp("clarabel", P_now, A_now, n_eq, default_settings()).solve(q, b)
+        assert got.ok and want.ok and not got.fallback, k
+        np.testing.assert_allclose(got.x, want.x, atol=1e-6, err_msg=f"solve {k}")
+
+
 def test_row_blocks_refuse_an_equality_after_an_inequality():
     rows = RowBlocks(2)
     rows.below("box", np.eye(2))

@@ -29,7 +29,11 @@ from sumo_apf.planning.car_following import (
     leader_disturbance,
 )
 from sumo_apf.planning.lane_change_speed import LaneChangeSpeedPlanner, OtherVehicles
-from sumo_apf.planning.speed_qp import SpeedPlanEgo, predict_constant_accel
+from sumo_apf.planning.speed_qp import (
+    SpeedPlanEgo,
+    predict_constant_accel,
+    predict_one_constant_accel,
+)
 
 VEH = VehicleParams()
 APF = ApfParams()
@@ -602,3 +606,14 @@ def test_approach_drives_on_towards_a_stop_and_halts_before_it(cf):
     assert v_hist[-1] < 0.05 and DS_S <= gap_hist[-1] <= 12.5
     assert gap_hist.min() >= DS_S - 1e-6
     assert a_hist.min() >= -2.5
+
+
+def test_one_leaders_constant_acceleration_prediction_is_the_arrays_bit_for_bit():
+    """The car-following MPC's scalar path for its leader gives predict_constant_accel's
+    floats, braking to rest (also at a braking too small to stop within the horizon)."""
+    t = 0.1 * np.arange(51)
+    for v, a in [(20.0, 0.0), (20.0, -3.0), (0.0, -1.0), (5.0, 2.0), (-1.0, 0.5),
+                 (20.0, -1e-320), (12.0, -0.0)]:  # fmt: skip
+        disp, speed = predict_constant_accel(np.array([v]), np.array([a]), t)
+        disp1, speed1 = predict_one_constant_accel(v, a, t)
+        assert np.array_equal(disp[0], disp1) and np.array_equal(speed[0], speed1), (v, a)

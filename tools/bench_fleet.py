@@ -5,13 +5,13 @@ API (``sumo_apf.Fleet`` on libsumo), timing each SUMO step (simulationStep + fle
 and counting the vehicles driven in it, so one run sweeps from 1 vehicle up to the ~60
 the road holds. Prints, per band around 1, 10, 30 and 50 driven vehicles: median wall
 time per SUMO step and per driven vehicle, the real-time factor of one core and the main
-thread's CPU time per step (``time.thread_time``: the step's own cost on a shared machine
-whose other jobs stretch the wall time). Steps in which a vehicle is taken over or
-released are left out: they build or retire a stack. And
-the process's resident memory every 200 steps (with a lower --penetration and a long
+thread's CPU time per step (``time.thread_time``: the main thread's own cost, on a shared
+machine whose other jobs stretch the wall time; BLAS worker threads not counted). Steps
+in which a vehicle is taken over or released are left out: they build or retire a
+stack. And the process's resident memory every 200 steps (with a lower --penetration and a long
 --end vehicles come and go: it should stay flat once the road is full).
 
-    python tools/bench_fleet.py [--end 240] [--repeats 1] [--json FILE]
+    python tools/bench_fleet.py [--end 240] [--seed 1] [--penetration 1.0] [--json FILE]
 """
 
 from __future__ import annotations

@@ -257,6 +257,8 @@ class CarFollowingMpc:
         solve_time = res.solve_time
         if mode != "cruise" and not res.ok and res.status != "NonFinite":
             self.safety_relaxed += 1
+            # always a following QP (its P holds the following weights), also for an
+            # approach: with no solution a stop is all that is left to plan
             res = self._qp["relaxed"].solve(q, b)
             self.qp_fallbacks += res.fallback
             solve_time += res.solve_time
