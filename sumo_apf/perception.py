@@ -8,12 +8,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sumo_apf.geometry import PLAIN_FLOAT_MAX
 from sumo_apf.geometry.corridor import Corridor
 from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
 
 _LOCATE_WINDOW = 15.0  # [m] around the lane-mapped s in which a neighbour is projected
-_PLAIN_VEHICLES = 16  # [-] up to this many, the lanes are looked up in plain Python
 
 
 @dataclass(frozen=True)
@@ -149,7 +149,7 @@ def _lane_held(layout: LaneLayout, s: np.ndarray, d: np.ndarray, own: np.ndarray
     s: within the first metre of a section it may not yet, and the nearest lane present
     then was one 6 m away (SUMO's ramp: a main-road car counted in the ego's acceleration
     lane for one cycle, and the ego's merge flip-flopped)."""
-    if len(own) > _PLAIN_VEHICLES:
+    if len(own) > PLAIN_FLOAT_MAX:
         return np.where(layout.has_lane(s, own), layout.nearest_lane(s, d), own)
     # a tick's few neighbours: the layout's plain-float lookups (the same lanes)
     return np.array(

@@ -35,7 +35,6 @@ _DAQP_STATUS = {
     -4: "MaxIterations", -5: "NonConvex", -6: "OverdeterminedWarmStart", -7: "MaxTime",
 }  # fmt: skip
 _DAQP_INF = 1e30  # DAQP's "no bound"
-_DAQP_ACTIVE = 1  # sense flag of a row in the initial (warm-start) active set
 _SINGULAR_PIVOT = 1e-12  # [-] |pivot| / max |pivot| of an elimination block this small: singular
 
 
@@ -299,7 +298,7 @@ class DaqpQp:
             self._warm = False
             return self._fall_back(q, b, flag, iters, t0)
         active_in = lam != 0.0
-        self._sense[:] = active_in  # _DAQP_ACTIVE (1) where active, 0 elsewhere
+        self._sense[:] = active_in  # DAQP's sense flag 1: in the warm start's active set
         self._warm = True
         if shift is None:
             x, active = u, active_in
@@ -361,6 +360,7 @@ class DaqpQp:
         S = np.zeros((self.n, self.n_eq))
         S[self._elim] = inv
         self._T, self._S = T, S
+        self._Tt = np.ascontiguousarray(T.T)  # f = T'(P shift + q), every solve
 
     def _matrices(self) -> None:
         """Rebuild H and the non-zero rows of A_c (a zero row, 0 <= b, is switched off:
@@ -372,10 +372,9 @@ class DaqpQp:
             else:
                 PT = np.asarray(P @ self._T)
                 self._H = self._T.T @ PT
-                # f = T'(P shift + q) through dense T'P (P is symmetric) and T': a sparse
+                # f = T'(P shift + q) through dense T'P (P is symmetric): a sparse
                 # product per solve cost ten times a dense one
                 self._TtP = np.ascontiguousarray(PT.T)
-                self._Tt = np.ascontiguousarray(self._T.T)
         if self._Ac is None:
             A_in = self._in.fill(self._A_data)
             A_c = A_in.toarray() if self._T is None else np.asarray(A_in @ self._T)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from sumo_apf.geometry import PLAIN_FLOAT_MAX
 from sumo_apf.geometry.corridor import Corridor, CorridorLane
 
 
@@ -93,13 +94,11 @@ def test_a_car_on_a_lane_the_layout_does_not_have_yet_keeps_its_own_lane():
 
 @pytest.mark.parametrize("seed", range(40))
 def test_locate_of_a_few_vehicles_is_identical_to_the_loop(seed):
-    """Up to corridor._PLAIN_VEHICLES take the plain-float loop: the same arrays."""
-    from sumo_apf.geometry import corridor as C  # noqa: N812
-
+    """Up to geometry.PLAIN_FLOAT_MAX take the plain-float loop: the same arrays."""
     rng = np.random.default_rng(1000 + seed)
     corridor = _random_corridor(rng)
     known = sorted(corridor.lane_ids())
-    n = int(rng.integers(0, C._PLAIN_VEHICLES + 1))
+    n = int(rng.integers(0, PLAIN_FLOAT_MAX + 1))
     ids = [known[rng.integers(len(known))] if rng.random() < 0.8 else "other_0"
            for _ in range(n)]  # fmt: skip
     pos = rng.uniform(-10.0, 300.0, n)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from sumo_apf.geometry import PLAIN_FLOAT_MAX
 from sumo_apf.geometry import refline as R  # noqa: N812 (short name for many uses)
 
 
@@ -77,10 +78,10 @@ def test_projection_is_bitwise_the_reference(seed):
 
 @pytest.mark.parametrize("seed", range(30))
 def test_few_points_plain_float_path_is_bitwise_the_reference(seed):
-    """Up to R._SCALAR_POINTS points take the plain-float Newton loop: the same floats."""
+    """Up to geometry.PLAIN_FLOAT_MAX points take the plain-float Newton loop: the same floats."""
     rng = np.random.default_rng(100 + seed)
     line = _random_line(rng)
-    n = int(rng.integers(0, R._SCALAR_POINTS + 1))
+    n = int(rng.integers(0, PLAIN_FLOAT_MAX + 1))
     s_true = rng.uniform(-20.0, line.length + 20.0, n)
     x, y = line.to_cartesian(np.clip(s_true, 0, line.length), rng.uniform(-8, 8, n))
     lo, hi = s_true - rng.uniform(0, 20, n), s_true + rng.uniform(-5, 20, n)  # hi < lo too

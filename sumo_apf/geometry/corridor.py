@@ -14,9 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-# [-] up to this many vehicles, locate loops in plain floats over per-lane-id lists:
-# numpy's per-call overhead dominates on a tick's few neighbours
-_PLAIN_VEHICLES = 16
+from sumo_apf.geometry import PLAIN_FLOAT_MAX
 
 
 @dataclass(frozen=True)
@@ -60,7 +58,7 @@ class Corridor:
         lane index, feeder mask). Off the corridor: s NaN, lane -1. Where a lane is
         visited twice, the stretch nearest ``s_near`` [m] (the ego's s) is taken (the
         first one on a tie)."""
-        if len(lane_ids) <= _PLAIN_VEHICLES:
+        if len(lane_ids) <= PLAIN_FLOAT_MAX:
             return self._locate_plain(lane_ids, lane_pos, s_near)
         tab = self._tables
         row = np.fromiter((tab.row.get(lid, -1) for lid in lane_ids), int, len(lane_ids))

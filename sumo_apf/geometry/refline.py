@@ -17,7 +17,7 @@ from scipy.interpolate import CubicSpline, PPoly, make_splprep
 from scipy.spatial import cKDTree
 
 from sumo_apf.errors import GeometryError
-from sumo_apf.geometry import clamp
+from sumo_apf.geometry import PLAIN_FLOAT_MAX, clamp
 
 _MIN_POINT_SPACING = 0.05  # [m] closer waypoints are duplicates (SUMO joins lanes end to start)
 _LONG_SEGMENT = 10.0  # [m] segments longer than this are straight road: densify them
@@ -25,9 +25,6 @@ _MAX_KNOT_SPACING = 2.0  # [m] knot spacing on such segments, so the spline does
 _TABLE_SPACING = 1.0  # [m] spacing of the lookup table that seeds the projection
 _NEWTON_ITERATIONS = 8  # at most; from a seed within half a table step 3 usually suffice
 _NEWTON_TOLERANCE = 1e-9  # [m] stop when every Newton step is smaller
-# [-] to_frenet_window's Newton iterations of up to this many points (a tick's
-# neighbours) loop in plain floats: numpy's per-call overhead dominates on a few points
-_SCALAR_POINTS = 16
 _REPARAM_ITERATIONS = 3  # chord -> arc-length parameter; 3 passes give |c'| = 1 to ~1e-9
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(8)
 
@@ -234,7 +231,7 @@ class ReferenceLine:
         idx = np.minimum(np.minimum(i0[:, None] + np.arange(width), i1[:, None]), self._last_row)
         dist = (self._table_x[idx] - px[:, None]) ** 2 + (self._table_y[idx] - py[:, None]) ** 2
         s = self._s_table[idx[np.arange(len(idx)), dist.argmin(-1)]]
-        if len(s) <= _SCALAR_POINTS:
+        if len(s) <= PLAIN_FLOAT_MAX:
             s, d = self._newton_plain(px.tolist(), py.tolist(), s.tolist(), lo.tolist(),
                                       hi.tolist())  # fmt: skip
         else:
