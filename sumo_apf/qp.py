@@ -18,9 +18,10 @@ Callers read ``QpResult.ok``; nothing raises on an infeasible or failed solve.
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass
-from functools import cache, cached_property
+from functools import cache
 
 import clarabel
 import daqp
@@ -34,6 +35,7 @@ _DAQP_STATUS = {
     1: "Solved", 2: "Solved", -1: "PrimalInfeasible", -2: "Cycling", -3: "DualInfeasible",
     -4: "MaxIterations", -5: "NonConvex", -6: "OverdeterminedWarmStart", -7: "MaxTime",
 }  # fmt: skip
+_OK_STATUS = ("Solved", "AlmostSolved")
 _DAQP_INF = 1e30  # DAQP's "no bound"
 _SINGULAR_PIVOT = 1e-12  # [-] |pivot| / max |pivot| of an elimination block this small: singular
 
@@ -48,9 +50,9 @@ class QpResult:
     active: np.ndarray | None = None  # (m,) bool rows active at x (DAQP), for warm starts
     fallback: bool = False  # DAQP failed on this problem and clarabel answered it
 
-    @cached_property  # asked several times per solve; the result never changes
+    @property
     def ok(self) -> bool:
-        return self.status in ("Solved", "AlmostSolved") and bool(np.isfinite(self.x).all())
+        return self.status in _OK_STATUS and math.isfinite(np.add.reduce(self.x, axis=None))
 
     @property
     def infeasible(self) -> bool:
@@ -180,9 +182,7 @@ class ClarabelQp:
         b: np.ndarray,
         P_data: np.ndarray | None = None,
         A_data: np.ndarray | None = None,
-        dense: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> QpResult:
-        """``dense``: only DAQP uses it (see ``DaqpQp.solve``); clarabel is sparse."""
         t0 = time.perf_counter()
         if not _all_finite(q, b, P_data, A_data):
             return QpResult(np.full(self.n, np.nan), "NonFinite", time.perf_counter() - t0, 0)
@@ -196,12 +196,24 @@ class ClarabelQp:
         x = np.asarray(sol.x, dtype=float)
         return QpResult(x, str(sol.status), time.perf_counter() - t0, int(sol.iterations))
 
+    def solve_dense(self, H: np.ndarray, q: np.ndarray, A: np.ndarray, b: np.ndarray) -> QpResult:
+        """``DaqpQp.solve_dense``'s interface: the numbers gathered from the dense arrays
+        at the patterns' entries (H's upper triangle)."""
+        P_data, A_data = dense_data(self, H, A)
+        return self.solve(q, b, P_data, A_data)
+
 
 PersistentQp = ClarabelQp  # the name its callers knew
 
 
 def _all_finite(*arrays: np.ndarray | None) -> bool:
-    return all(a is None or np.isfinite(a).all() for a in arrays)
+    """Whether every entry is finite, by the arrays' sums: a NaN or an infinity makes the
+    sum non-finite, and a sum can overflow only with entries ~1e300 (no QP's numbers
+    here). One reduction per array instead of a comparison and a reduction."""
+    for a in arrays:
+        if a is not None and not math.isfinite(np.add.reduce(a, axis=None)):
+            return False
+    return True
 
 
 # ============================================================================ DAQP
@@ -248,7 +260,6 @@ class DaqpQp:
         self._in = _RowMap(self._A, self.n_eq, self.m)
         self._eq = _RowMap(self._A, 0, self.n_eq)
         self._P_perm = _symmetric_map(self._P)
-        self._upper = np.triu(np.ones((self.n, self.n), bool))  # for a dense P
         self._condense()
         self._iter_limit = int(iter_limit)
         m_in = self.m - self.n_eq
@@ -270,45 +281,68 @@ class DaqpQp:
         b: np.ndarray,
         P_data: np.ndarray | None = None,
         A_data: np.ndarray | None = None,
-        dense: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> QpResult:
-        """``dense``: (P, A) as dense arrays holding the same numbers as ``P_data`` and
-        ``A_data`` (both given; P's upper triangle is read, as in the sparse form), for a
-        problem without equality rows whose numbers change on every solve (the lateral
-        MPC): DAQP takes them as they are instead of scattering the data into sparse
-        matrices and back. Same H and rows as the sparse route, entry for entry."""
         t0 = time.perf_counter()
         if not _all_finite(q, b, P_data, A_data):
-            return QpResult(np.full(self.n, np.nan), "NonFinite", time.perf_counter() - t0, 0,
-                            self.solver)  # fmt: skip
-        if dense is None or self.n_eq:
-            self._load(P_data, A_data)
-            self._matrices()  # first: the vectors use the new matrices
-        else:
-            self._load_dense(P_data, A_data, *dense)
+            return self._non_finite(t0)
+        self._load(P_data, A_data)
+        self._matrices()  # first: the vectors use the new matrices
         q, b = np.asarray(q, float), np.asarray(b, float)
         shift = self._S @ b[: self.n_eq] if self.n_eq else None
         f, b_c = self._vectors(q, b, shift)
-        flag, u, iters, lam = self._daqp(f, b_c)
-        if flag < 0 and self._warm:  # a stale active set can be inconsistent: cold start
-            self._warm = False
-            flag, u, retry, lam = self._daqp(f, b_c)
-            iters += retry
+        flag, iters, u, active = self._answer(self._H, self._Ac, self._used, f, b_c)
         if flag < 0:
-            self._warm = False
             return self._fall_back(q, b, flag, iters, t0)
-        active_in = lam != 0.0
-        self._sense[:] = active_in  # DAQP's sense flag 1: in the warm start's active set
-        self._warm = True
-        if shift is None:
-            x, active = u, active_in
-        else:
-            x = self._T @ u + shift
-            active = np.concatenate([np.ones(self.n_eq, bool), active_in])
-        return QpResult(x, _DAQP_STATUS.get(flag, "Solved"), time.perf_counter() - t0, iters,
-                        self.solver, active)  # fmt: skip
+        if shift is not None:
+            u = self._T @ u + shift
+            active = np.concatenate([np.ones(self.n_eq, bool), active])
+        return self._result(flag, iters, u, active, t0)
+
+    def solve_dense(self, H: np.ndarray, q: np.ndarray, A: np.ndarray, b: np.ndarray) -> QpResult:
+        """The problem as dense arrays, for one whose numbers all change on every solve
+        (the lateral MPC): H (n, n) symmetric, A (m, n), no equality rows, every row in
+        use (none is switched off). DAQP takes the arrays as they are; the sparse data
+        are gathered from them (at the patterns' entries) only if clarabel must answer."""
+        t0 = time.perf_counter()
+        if self.n_eq:
+            raise ValueError("solve_dense takes no equality rows")
+        if not _all_finite(q, b, H, A):
+            return self._non_finite(t0)
+        flag, iters, u, active = self._answer(H, A, None, q, b)
+        if flag < 0:
+            self._P_data, self._A_data = dense_data(self, H, A)
+            self._H = self._Ac = None  # the sparse route rebuilds from these numbers
+            return self._fall_back(q, b, flag, iters, t0)
+        return self._result(flag, iters, u, active, t0)
 
     # ---------------------------------------------------------------- internals
+
+    def _non_finite(self, t0: float) -> QpResult:
+        return QpResult(np.full(self.n, np.nan), "NonFinite", time.perf_counter() - t0, 0,
+                        self.solver)  # fmt: skip
+
+    def _answer(
+        self, H: np.ndarray, A: np.ndarray, used: np.ndarray | None, f: np.ndarray,
+        upper: np.ndarray,
+    ) -> tuple[int, int, np.ndarray, np.ndarray]:  # fmt: skip
+        """(exit flag, iterations, u, active rows) of DAQP warm started from the last
+        answer's active set (a stale one retried cold); the next warm start kept."""
+        flag, u, iters, lam = self._daqp(H, A, used, f, upper)
+        if flag < 0 and self._warm:  # a stale active set can be inconsistent: cold start
+            self._warm = False
+            flag, u, retry, lam = self._daqp(H, A, used, f, upper)
+            iters += retry
+        active = lam != 0.0
+        self._warm = flag >= 0
+        if self._warm:
+            self._sense[:] = active  # DAQP's sense flag 1: in the warm start's active set
+        return flag, iters, u, active
+
+    def _result(
+        self, flag: int, iterations: int, x: np.ndarray, active: np.ndarray, t0: float
+    ) -> QpResult:
+        return QpResult(x, _DAQP_STATUS.get(flag, "Solved"), time.perf_counter() - t0,
+                        iterations, self.solver, active)  # fmt: skip
 
     def _load(self, P_data: np.ndarray | None, A_data: np.ndarray | None) -> None:
         """Take new numbers; mark what the condensed problem must rebuild (callers
@@ -324,19 +358,6 @@ class DaqpQp:
             if changed:
                 self._condense()
             self._Ac = None
-
-    def _load_dense(
-        self, P_data: np.ndarray, A_data: np.ndarray, P: np.ndarray, A: np.ndarray
-    ) -> None:
-        """``_load`` + ``_matrices`` for dense (P, A) without equality rows. The sparse
-        route's ``toarray`` writes 0 + x into every entry (so -0.0 becomes +0.0): the same
-        here, so DAQP sees bit for bit the same H and rows."""
-        self._P_data = np.array(P_data, dtype=float)  # for the clarabel fallback
-        self._A_data = np.array(A_data, dtype=float)
-        self._H = np.where(self._upper, P, P.T) + 0.0  # symmetric, from the upper triangle
-        A_c = A + 0.0
-        self._used = used = (A_c != 0.0).any(axis=1)
-        self._Ac = A_c if used.all() else np.ascontiguousarray(A_c[used])
 
     def _condense(self) -> None:
         """T and S of x = T u + S b_eq from the equality rows' numbers."""
@@ -391,23 +412,26 @@ class DaqpQp:
         # (the lane-change QP's rows change every plan) and ~1 MB per vehicle
         return self._TtP @ shift + self._Tt @ q, b[self.n_eq :] - self._in.matrix @ shift
 
-    def _daqp(self, f: np.ndarray, upper: np.ndarray) -> tuple[int, np.ndarray, int, np.ndarray]:
-        """(exit flag, u, iterations, multipliers of every row) of one DAQP solve, warm
-        started from ``self._sense`` if ``self._warm``. One setup + solve per call:
-        DAQP's own in-place update of A costs more than a fresh setup here."""
-        used = self._used
-        if used.all():  # no row switched off (the lateral MPC): no gathers
-            sense = self._sense.copy() if self._warm else np.zeros(used.size, np.int32)
-            u, _, flag, info = daqp.solve(self._H, f, self._Ac, upper, self._blower, sense,
+    def _daqp(
+        self, H: np.ndarray, A: np.ndarray, used: np.ndarray | None, f: np.ndarray,
+        upper: np.ndarray,
+    ) -> tuple[int, np.ndarray, int, np.ndarray]:  # fmt: skip
+        """(exit flag, u, iterations, multipliers of every row) of one DAQP solve on
+        (H, f, the rows ``used`` of A; None: all of them), warm started from
+        ``self._sense`` if ``self._warm``. One setup + solve per call: DAQP's own
+        in-place update of A costs more than a fresh setup here."""
+        if used is None or used.all():  # no row switched off: no gathers
+            sense = self._sense.copy() if self._warm else np.zeros(upper.size, np.int32)
+            u, _, flag, info = daqp.solve(H, f, A, upper, self._blower, sense,
                                           iter_limit=self._iter_limit)  # fmt: skip
             lam = np.asarray(info["lam"], float)
             return int(flag), np.asarray(u, float), int(info["iterations"]), lam
         lam = np.zeros(used.size)
         if np.any(upper[~used] < 0.0):  # a switched-off row that cannot hold: 0 <= b < 0
-            return -1, np.full(self._H.shape[0], np.nan), 0, lam
-        sense = self._sense[used] if self._warm else np.zeros(self._Ac.shape[0], np.int32)
-        u, _, flag, info = daqp.solve(self._H, f, self._Ac, upper[used], self._blower[used],
-                                      sense, iter_limit=self._iter_limit)  # fmt: skip
+            return -1, np.full(H.shape[0], np.nan), 0, lam
+        sense = self._sense[used] if self._warm else np.zeros(A.shape[0], np.int32)
+        u, _, flag, info = daqp.solve(H, f, A, upper[used], self._blower[used], sense,
+                                      iter_limit=self._iter_limit)  # fmt: skip
         lam[used] = info["lam"]
         return int(flag), np.asarray(u, float), int(info["iterations"]), lam
 
@@ -462,6 +486,33 @@ def _symmetric_map(upper: sp.csc_matrix) -> _RowMap:
     both = sp.csc_matrix(tagged + sp.triu(tagged, k=1).T)  # mirrored entries share a tag
     both.sort_indices()
     return _RowMap(both, 0, upper.shape[0], tags=both.data.astype(np.int64) - 1)
+
+
+class _DenseEntries:
+    """Flat positions, in dense (n, n) P and (m, n) A, of a solver's pattern entries
+    (P's upper triangle, CSC order): ``gather`` turns dense arrays into new ``data``."""
+
+    def __init__(self, P: sp.csc_matrix, A: sp.csc_matrix) -> None:
+        self._P_at = np.ravel_multi_index(csc_entries(P), P.shape)
+        self._A_at = np.ravel_multi_index(csc_entries(A), A.shape)
+
+    @classmethod
+    def of(cls, qp: ClarabelQp | DaqpQp) -> _DenseEntries:
+        """The positions for ``qp``'s patterns, built at its first dense solve."""
+        entries = qp.__dict__.get("_dense_entries")
+        if entries is None:
+            entries = qp._dense_entries = cls(qp.P_pattern, qp.A_pattern)
+        return entries
+
+    def gather(self, H: np.ndarray, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return H.take(self._P_at), A.take(self._A_at)
+
+
+def dense_data(
+    qp: ClarabelQp | DaqpQp, H: np.ndarray, A: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """(P data, A data) of ``qp``'s patterns read from dense H and A."""
+    return _DenseEntries.of(qp).gather(H, A)
 
 
 def make_qp(

@@ -271,14 +271,15 @@ def test_any_bounded_problem_solves_within_limits(speed, vy, r, psi, lateral, pr
 
 
 def simulated_outputs(speed: float, x0: np.ndarray, prev: float, du: np.ndarray) -> np.ndarray:
-    """[psi_1, Y_1, psi_2, ...] of the Euler model stepped one tick at a time."""
+    """[psi_1 .. psi_Np, Y_1 .. Y_Np] of the Euler model stepped one tick at a time."""
     Ad, Bd = bicycle.euler_matrices(VEH, speed, DT, PARAMS)
     delta = prev + np.cumsum(du)
-    x, out = np.array(x0, dtype=float), []
+    x, psi, lateral = np.array(x0, dtype=float), [], []
     for k in range(PARAMS.horizon):
         x = Ad @ x + Bd[:, 0] * delta[min(k, len(du) - 1)]
-        out += [x[bicycle.IDX_PSI], x[bicycle.IDX_Y]]
-    return np.array(out)
+        psi.append(x[bicycle.IDX_PSI])
+        lateral.append(x[bicycle.IDX_Y])
+    return np.array(psi + lateral)
 
 
 def sparse_form_solution(speed: float, problem: LateralProblem) -> tuple[np.ndarray, float]:
@@ -381,11 +382,11 @@ def test_condensed_optimum_equals_the_sparse_form(speed, changes, regime) -> Non
     assert mpc.step(problem).ok
     Ad, Bd = bicycle.euler_matrices(VEH, speed, DT, PARAMS)
     x0 = np.array([problem.vy, problem.heading, problem.yaw_rate, problem.lateral])
-    ref = np.column_stack([problem.psi_ref, problem.y_ref]).ravel()
-    P_data, A_data, q, b = mpc._fill(Ad, Bd, x0, problem.steer, ref)
+    ref = np.concatenate([problem.psi_ref, problem.y_ref])
+    H, q, A, b = mpc._fill(Ad, Bd, x0, problem.steer, ref)
     # clarabel's defaults on both forms: this compares the formulations
     # (tests/test_qp_settings.py compares the tuned settings with the defaults)
-    res = mpc._default_solver(P_data, A_data).solve(q, b)
+    res = mpc._default_solver(H, A).solve(q, b)
     du, eps = sparse_form_solution(speed, problem)
     np.testing.assert_allclose(res.x[:-1], du, atol=1e-6)
     assert res.x[-1] == pytest.approx(eps, abs=1e-5)  # an unused slack is 0 to ~1e-6 only
@@ -396,6 +397,24 @@ def test_condensed_optimum_equals_the_sparse_form(speed, changes, regime) -> Non
         assert np.max(np.abs(du)) > rate - 1e-6
     else:
         assert eps > 1.0
+
+
+@pytest.mark.parametrize("speed", [0.0, 12.0, 35.0])
+def test_the_dense_H_is_symmetric_to_the_last_bit(speed: float) -> None:
+    """``DaqpQp.solve_dense`` takes H as it is: G'G makes it exactly symmetric (a product
+    Theta' (W Theta) would not be), and equal to 2 (Theta' W Theta + R I)."""
+    mpc = LateralMpc(VEH, PARAMS, DT)
+    Ad, Bd = bicycle.euler_matrices(VEH, speed, DT, PARAMS)
+    x0 = np.array([0.1, 0.02, -0.05, 0.3])
+    ref = np.linspace(0.0, 0.5, 2 * PARAMS.horizon)
+    H, q, A, b = mpc._fill(Ad, Bd, x0, 0.01, ref)
+    np.testing.assert_array_equal(H, H.T)
+    theta, c = mpc.predict(Ad, Bd, x0, 0.01)
+    w = np.repeat([PARAMS.q_heading, PARAMS.q_lateral], PARAMS.horizon)
+    nc = PARAMS.control_horizon
+    expected = 2.0 * (theta.T @ (w[:, None] * theta) + PARAMS.r_steer_rate * np.eye(nc))
+    np.testing.assert_allclose(H[:nc, :nc], expected, rtol=1e-12)
+    np.testing.assert_allclose(q[:nc], 2.0 * theta.T @ (w * (c - ref)), rtol=1e-12)
 
 
 def test_pattern_fixed_across_speeds() -> None:
@@ -451,7 +470,7 @@ def test_a_failed_fast_solve_is_solved_again_with_the_defaults(monkeypatch) -> N
     mpc = LateralMpc(VEH, PARAMS, DT)
     monkeypatch.setattr(
         mpc._qp,
-        "solve",
+        "solve_dense",
         lambda *a, **k: QpResult(np.full(mpc._qp.n, np.nan), "MaxIterations", 0.0, 100),
     )
     cmd = mpc.step(problem)

@@ -279,8 +279,9 @@ def _dense(pattern: sp.csc_matrix, data: np.ndarray) -> np.ndarray:
 
 
 def test_daqp_dense_route_is_the_sparse_route_bit_for_bit():
-    """The lateral MPC hands DAQP its dense H and A (``dense=``): the same answers as the
-    sparse route, every float equal, warm starts and the clarabel fallback included."""
+    """The lateral MPC hands DAQP its dense H and A (``solve_dense``): the same answers
+    as the sparse route, every float equal, warm starts and the clarabel fallback
+    included; and clarabel behind the same call solves the same problem."""
     P, A, n_eq, P_data, A_data, q, b = _load("LateralMpc")
     assert n_eq == 0
     sparse = DaqpQp(P, A, settings=TUNED["LateralMpc"]())
@@ -288,20 +289,28 @@ def test_daqp_dense_route_is_the_sparse_route_bit_for_bit():
     upper = sp.triu(P, format="csc")
     upper.sort_indices()
     for k in range(len(q)):
-        # the MPC's H is not bitwise symmetric: only the upper triangle counts
-        H = _dense(upper, P_data[k]) + np.tril(np.full(P.shape, 7.0), -1)
+        H_upper = _dense(upper, P_data[k])
+        H = H_upper + np.triu(H_upper, 1).T  # symmetric, as the MPC's G'G
         A_k = _dense(dense.A_pattern, A_data[k])
         a = sparse.solve(q[k], b[k], P_data=P_data[k], A_data=A_data[k])
-        d = dense.solve(q[k], b[k], P_data=P_data[k], A_data=A_data[k], dense=(H, A_k))
+        d = dense.solve_dense(H, q[k], A_k, b[k])
         assert (a.status, a.iterations, a.solver, a.fallback) == (
             d.status, d.iterations, d.solver, d.fallback
         ), k  # fmt: skip
         np.testing.assert_array_equal(a.x, d.x)
+    c = PersistentQp(P, A, settings=default_settings()).solve_dense(H, q[-1], A_k, b[-1])
+    np.testing.assert_allclose(c.x, a.x, rtol=1e-6, atol=1e-7)
     # every bound -1 (the steering boxes then contradict each other): DAQP fails, and
     # both routes hand the same problem to clarabel
     b_bad = -np.ones_like(b[-1])
     a = sparse.solve(q[-1], b_bad, P_data=P_data[-1], A_data=A_data[-1])
-    d = dense.solve(q[-1], b_bad, P_data=P_data[-1], A_data=A_data[-1], dense=(H, A_k))
+    d = dense.solve_dense(H, q[-1], A_k, b_bad)
     assert a.fallback and d.fallback and a.solver == d.solver == "clarabel"
     assert a.status == d.status == "PrimalInfeasible"
     np.testing.assert_array_equal(a.x, d.x)
+    # after a fallback the sparse route of the same solver starts from fresh numbers
+    again = dense.solve(q[0], b[0], P_data=P_data[0], A_data=A_data[0])
+    first = DaqpQp(P, A, settings=TUNED["LateralMpc"]()).solve(
+        q[0], b[0], P_data=P_data[0], A_data=A_data[0]
+    )
+    np.testing.assert_allclose(again.x, first.x, rtol=0, atol=1e-12)

@@ -54,19 +54,31 @@ def main() -> None:
             owners[id(self)] = _owner(sys._getframe(1))
 
         def recording_solve(self, q, b, P_data=None, A_data=None):
-            name = owners[id(self)]
-            P, A = current[id(self)]
-            P = P if P_data is None else np.array(P_data)
-            A = A if A_data is None else np.array(A_data)
-            current[id(self)] = (P, A)
-            kept[name].append((self, P, A, np.array(q), np.array(b)))
-            seen[name] += 1
+            record(self, q, b, P_data, A_data)
             return solve(self, q, b, P_data, A_data)
 
         return recording_init, recording_solve
 
+    def record(self, q, b, P_data, A_data) -> None:
+        name = owners[id(self)]
+        P, A = current[id(self)]
+        P = P if P_data is None else np.array(P_data)
+        A = A if A_data is None else np.array(A_data)
+        current[id(self)] = (P, A)
+        kept[name].append((self, P, A, np.array(q), np.array(b)))
+        seen[name] += 1
+
+    dense_solve = qp.DaqpQp.solve_dense
+
+    def recording_dense(self, H, q, A, b):
+        """DAQP's dense route, recorded as sparse data (clarabel's ``solve_dense`` goes
+        through its ``solve``, recorded there)."""
+        record(self, q, b, *qp.dense_data(self, H, A))
+        return dense_solve(self, H, q, A, b)
+
     for cls in classes:
         cls.__init__, cls.solve = recording(cls)
+    qp.DaqpQp.solve_dense = recording_dense
     with tempfile.TemporaryDirectory() as tmp:
         for name in SCENARIOS:
             sc = load_scenario(ROOT / "scenarios" / f"{name}.toml")

@@ -14,16 +14,20 @@ import numpy as np
 
 def matrix_powers(M: np.ndarray, n: int) -> np.ndarray:
     """(n + 1, k, k) stack of M^0 .. M^n by doubling: M^(m+1..2m) = M^(1..m) M^m, so
-    ceil(log2 n) batched products instead of n sequential ones."""
+    ceil(log2 n) products instead of n sequential ones. Each product is one ``np.dot``
+    of the stacked powers seen as one (j k, k) matrix: a batched ``matmul`` of small
+    matrices costs twice as much."""
+    k = M.shape[0]
     out = np.empty((n + 1,) + M.shape)
-    out[0] = _identity(M.shape[0])
+    out[0] = _identity(k)
     if n >= 1:
         out[1] = M
+    rows = out.reshape(-1, k)  # out[j] is rows[j k : (j + 1) k]
     m = 1
     while m < n:
-        k = min(m, n - m)
-        out[m + 1 : m + 1 + k] = out[1 : 1 + k] @ out[m]
-        m += k
+        j = min(m, n - m)
+        np.dot(rows[k : k * (1 + j)], out[m], out=rows[k * (m + 1) : k * (m + 1 + j)])
+        m += j
     return out
 
 

@@ -3,20 +3,22 @@
 Formulation (condensed). The decision vector is z = [Du_0 .. Du_{Nc-1} | eps]: the
 input increments the paper optimises over and one slack eps >= 0. The road-wheel angle
 is delta_k = delta_{-1} + Du_0 + .. + Du_k, held after N_c, so the predicted outputs
-y_k = [psi_k, Y_k] of the steps k = 1..N_p are affine in the increments:
+y_k = [psi_k, Y_k] of the steps k = 1..N_p are affine in the increments. Stacked output
+by output, y = [psi_1 .. psi_Np, Y_1 .. Y_Np]:
 
     y = Theta Du + c,    c = C A_d^k x_0 (free response) + (effect of holding delta_{-1})
 
 Theta gathers C A_d^m B_d (m = 0..N_p-1) into its Toeplitz structure
-(``prediction.held_input_map``, one product); the powers of A_d come from repeated doubling,
-~log2 N_p batched matrix products, never a loop over the horizon. With the interleaved weights
-W = [q_psi, q_Y, q_psi, ...] the cost
+(``horizon.held_input_map``, one product); the powers of A_d come from repeated doubling,
+~log2 N_p batched matrix products, never a loop over the horizon. With the weights
+W = [q_psi .. q_psi, q_Y .. q_Y] the cost
 
     sum_k q_psi (psi_k - psi_ref,k)^2 + q_Y (Y_k - Y_ref,k)^2 + R sum_k Du_k^2 + rho eps^2
 
 is 1/2 z'Hz + f'z with H = 2 (Theta' W Theta + R I) and 2 rho on eps, f = 2 Theta' W
-(c - y_ref). Rows: |y_k - y_ref,k| <= [e_psi, e_Y] + eps (4 N_p), |delta_k| <=
-delta_max (2 N_c), |Du_k| <= delta_rate_max dt (2 N_c), eps >= 0. delta_max is the tick's
+(c - y_ref); H's block is G'G with G = sqrt(2W) Theta, symmetric to the last bit.
+Rows: |y_k - y_ref,k| <= [e_psi, e_Y] + eps (4 N_p), |delta_k| <= delta_max (2 N_c),
+|Du_k| <= delta_rate_max dt (2 N_c), eps >= 0. delta_max is the tick's
 ``LateralProblem.steer_limit`` (the tracker's friction limit at the speed) within the
 actuator's ``max_steer``, widened to |u_{-1}| - (k+1) delta_rate_max dt where u_{-1} lies
 beyond it, so the rows are always feasible.
@@ -42,9 +44,10 @@ from sumo_apf.config import LateralMpcParams, QpParams, VehicleParams
 from sumo_apf.control import bicycle
 from sumo_apf.control.bicycle import IDX_PSI, IDX_Y
 from sumo_apf.control.horizon import held_input_map, matrix_powers
-from sumo_apf.qp import ClarabelQp, QpResult, RowBlocks, csc_entries, default_settings, make_qp
+from sumo_apf.qp import ClarabelQp, QpResult, RowBlocks, default_settings, dense_data, make_qp
 
-_OUTPUTS = np.array([IDX_PSI, IDX_Y])  # rows of C: the outputs [psi, Y] of the state
+# rows of C, the outputs [psi, Y] of the state, as a slice (a view, not a gather)
+_OUTPUTS = slice(IDX_PSI, IDX_Y + 1, IDX_Y - IDX_PSI)
 
 
 # [-] clarabel's gap and feasibility tolerances for the MPC (its default: 1e-8)
@@ -125,19 +128,21 @@ class LateralMpc:
 
         npred, nc = params.horizon, params.control_horizon
         self.n_pred, self.n_ctrl = npred, nc
-        n_out = 2 * npred  # rows of y = [psi_1, Y_1, psi_2, Y_2, ...]
+        n_out = 2 * npred  # rows of y = [psi_1 .. psi_Np, Y_1 .. Y_Np]
 
-        self._lower = np.tril(np.ones((nc, nc)))  # delta = delta_{-1} + lower @ Du
-        # pulse response -> [the outputs' response to each Du (step-major); to delta_{-1}]
+        # pulse response' (2, Np) @ these maps -> each output's response to the moves
+        # (Np x Nc, step-major: Theta row by row) and to the held delta_{-1}
         held = held_input_map(npred, nc)  # (Np, Nc, Np): response to each delta_j
-        self._pulse_map = np.vstack(
-            [np.einsum("kjm,ji->kim", held, self._lower).reshape(npred * nc, npred),
-             held.sum(axis=1)]
-        )  # fmt: skip
-        self._weights = np.tile([params.q_heading, params.q_lateral], npred)
-        self._tol = np.tile([params.max_heading_error, params.max_lateral_error], npred)
+        lower = np.tril(np.ones((nc, nc)))  # delta = delta_{-1} + lower @ Du
+        self._move_map = np.einsum("kjm,ji->mki", held, lower).reshape(npred, npred * nc)
+        self._held_map = np.ascontiguousarray(held.sum(axis=1).T)
+        weights = np.repeat([params.q_heading, params.q_lateral], npred)
+        self._twice_weights = 2.0 * weights  # f = Theta' 2W e
+        self._root_weights = np.sqrt(2.0 * weights)[:, None]  # G = sqrt(2W) Theta
+        self._tol = np.repeat([params.max_heading_error, params.max_lateral_error], npred)
 
-        # Dense templates of H and A: constant entries set, ones where Theta goes.
+        # Dense H, A, q and b, refilled every tick (the constant entries set once): the
+        # solver takes them as they are and keeps none of them.
         H = np.ones((nc + 1, nc + 1))
         H[:nc, nc] = H[nc, :nc] = 0.0  # eps is decoupled
         self._H = np.zeros_like(H)
@@ -149,48 +154,42 @@ class LateralMpc:
         self._A = A.copy()
         solver = (qp or QpParams()).solver
         self._qp = make_qp(solver, sp.csc_matrix(H), sp.csc_matrix(A), settings=solver_settings())
-        # flat positions in the dense H and A of the patterns' data (CSC order)
-        self._P_at = np.ravel_multi_index(csc_entries(self._qp.P_pattern), H.shape)
-        self._A_at = np.ravel_multi_index(csc_entries(self._qp.A_pattern), A.shape)
-
-        # ---- the constant part of b: the Du boxes (the delta boxes are set every tick)
-        self._b = np.zeros(rows.m)
+        self._inputs = np.empty((bicycle.N_STATES, 2))  # predict's [B | x0]
+        self._q = np.zeros(nc + 1)  # no linear cost on eps
+        self._b = np.zeros(rows.m)  # the Du boxes constant (the delta boxes set every tick)
         self._b[rows["rate_up"]] = self._b[rows["rate_down"]] = self._rate_step
 
     # ------------------------------------------------------------------ public API
 
     def step(self, problem: LateralProblem) -> LateralCommand:
         """Solve eqs 28-30 for ``problem`` and return the first input (or the fallback)."""
-        y_ref = np.asarray(problem.y_ref, dtype=float)
-        psi_ref = np.asarray(problem.psi_ref, dtype=float)
-        if y_ref.shape != (self.n_pred,) or psi_ref.shape != (self.n_pred,):
+        n = self.n_pred
+        if np.shape(problem.y_ref) != (n,) or np.shape(problem.psi_ref) != (n,):
             return self._fallback(problem.steer, "BadShape", 0.0)
+        ref = np.concatenate((problem.psi_ref, problem.y_ref), dtype=float)  # as y stacks
         state = (problem.vy, problem.heading, problem.yaw_rate, problem.lateral)
-        ref = np.empty(2 * self.n_pred)  # interleaved [psi_1, Y_1, psi_2, ...]
-        ref[0::2], ref[1::2] = psi_ref, y_ref
         finite = (
-            all(math.isfinite(v) for v in state)
+            all(map(math.isfinite, state))
             and math.isfinite(problem.speed)
             and math.isfinite(problem.steer)
             and np.isfinite(ref).all()
         )
         if not finite or math.isnan(problem.steer_limit):
             return self._fallback(problem.steer, "NonFinite", 0.0, problem.steer_limit)
-        x0 = np.array(state, dtype=float)
         prev = min(max(problem.steer, -self.vehicle.max_steer), self.vehicle.max_steer)
         # |delta_k| <= the tick's bound, or |u_{-1}| less k+1 rate steps if u_{-1} lies
         # beyond it (the bound fell with a rising speed): the box rows stay feasible.
         limit = self._limit(problem.steer_limit)
-        bounds = np.maximum(limit, abs(prev) - self._rate_ramp)
+        first = max(limit, abs(prev) - self._rate_step)  # the bound on delta_0
+        bounds = limit if first == limit else np.maximum(limit, abs(prev) - self._rate_ramp)
 
         Ad, Bd = bicycle.euler_matrices(self.vehicle, problem.speed, self.dt, self.params)
-        P_data, A_data, q, b = self._fill(Ad, Bd, x0, prev, ref, bounds)
-        # _fill left the dense H and A in self._H, self._A: DAQP takes them as they are
-        res = self._qp.solve(q, b, P_data=P_data, A_data=A_data, dense=(self._H, self._A))
+        H, q, A, b = self._fill(Ad, Bd, np.array(state, dtype=float), prev, ref, bounds)
+        res = self._qp.solve_dense(H, q, A, b)
         self.qp_fallbacks += res.fallback
         ok = res.ok
         if not ok and res.status != "NonFinite":
-            retry = self._default_solver(P_data, A_data).solve(q, b)
+            retry = self._default_solver(H, A).solve(q, b)
             res = QpResult(
                 retry.x, retry.status, res.solve_time + retry.solve_time,
                 res.iterations + retry.iterations, retry.solver, None, res.fallback,
@@ -203,7 +202,7 @@ class LateralMpc:
 
         cmd = prev + float(res.x[0])  # delta_0 = delta_{-1} + Du_0
         cmd = min(max(cmd, prev - self._rate_step), prev + self._rate_step)
-        cmd = min(max(cmd, -bounds[0]), bounds[0])
+        cmd = min(max(cmd, -first), first)
         self._last_steer = cmd
         return LateralCommand(
             cmd, res.status, res.solve_time, res.iterations, True, res.solver, res.fallback
@@ -212,15 +211,18 @@ class LateralMpc:
     def predict(
         self, Ad: np.ndarray, Bd: np.ndarray, x0: np.ndarray, prev: float
     ) -> tuple[np.ndarray, np.ndarray]:
-        """(Theta (2 N_p, N_c), c (2 N_p,)): outputs [psi_1, Y_1, psi_2, ...] = Theta Du + c
-        for the model (Ad, Bd) from x0 with u_{-1} = ``prev``."""
-        powers = matrix_powers(Ad, self.n_pred)  # A^0 .. A^Np
-        pulse = (powers[:-1] @ Bd)[:, _OUTPUTS, 0]  # (Np, 2): C A^m B
+        """(Theta (2 N_p, N_c), c (2 N_p,)): outputs [psi_1 .. psi_Np, Y_1 .. Y_Np] =
+        Theta Du + c for the model (Ad, Bd) from x0 with u_{-1} = ``prev``."""
         n, nc = self.n_pred, self.n_ctrl
-        response = self._pulse_map @ pulse  # (Np nc + Np, 2): Du columns, then delta_{-1}
-        theta = response[: n * nc].reshape(n, nc, 2).transpose(0, 2, 1).reshape(2 * n, nc)
-        free = (powers[1:] @ x0)[:, _OUTPUTS].ravel()
-        return theta, free + response[n * nc :].ravel() * prev
+        inputs = self._inputs  # [B | x0]
+        inputs[:, :1], inputs[:, 1] = Bd, x0
+        # A^k B and A^k x0, k = 0..Np, in one product with the powers (2-D np.dot: half
+        # the cost of a batched matmul)
+        response = np.dot(matrix_powers(Ad, n), inputs)
+        pulse = response[:-1, _OUTPUTS, 0].T  # (2, Np): C A^m B
+        theta = np.dot(pulse, self._move_map).reshape(2 * n, nc)
+        free = response[1:, _OUTPUTS, 1].T.ravel()
+        return theta, free + np.dot(pulse, self._held_map).ravel() * prev
 
     # ---------------------------------------------------------------- internals
 
@@ -237,38 +239,38 @@ class LateralMpc:
         ref: np.ndarray,
         bounds: np.ndarray | float | None = None,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """New (P data, A data, q, b) for the linearisation (Ad, Bd), state x0, the
-        previous command, the interleaved reference ``ref`` and the |delta_k| bounds
-        (k = 0..N_c-1; the actuator's ``max_steer`` if None)."""
+        """Dense (H, q, A, b) for the linearisation (Ad, Bd), state x0, the previous
+        command, the reference ``ref`` (stacked as y) and the |delta_k| bounds (k =
+        0..N_c-1; the actuator's ``max_steer`` if None). The MPC's own arrays: the next
+        tick overwrites them."""
         nc = self.n_ctrl
         theta, c = self.predict(Ad, Bd, x0, prev)
-        weighted = theta.T * self._weights  # Theta' W
+        G = theta * self._root_weights
         H = self._H
-        H[:nc, :nc] = 2.0 * (weighted @ theta)
-        H[:nc, :nc] += self._move_cost
+        np.add(np.dot(G.T, G), self._move_cost, out=H[:nc, :nc])
         y_up, y_down, steer_up, steer_down = self._row_slices
         A = self._A
         A[y_up, :nc] = theta
-        A[y_down, :nc] = -theta
+        np.negative(theta, out=A[y_down, :nc])
 
-        q = np.zeros(nc + 1)
-        q[:nc] = 2.0 * (weighted @ (c - ref))
-        b = self._b.copy()
-        b[y_up] = ref + self._tol - c
-        b[y_down] = self._tol - ref + c
+        error = c - ref  # of the free response
+        q, b = self._q, self._b
+        np.dot(theta.T, self._twice_weights * error, out=q[:nc])
+        np.subtract(self._tol, error, out=b[y_up])  # Theta Du - eps <= ref + tol - c
+        np.add(self._tol, error, out=b[y_down])  # -Theta Du - eps <= tol - ref + c
         if bounds is None:
             bounds = self.vehicle.max_steer
         b[steer_up] = bounds - prev  # prev + lower Du <= delta_max,k
         b[steer_down] = bounds + prev  # -(prev + lower Du) <= delta_max,k
-        return H.take(self._P_at), A.take(self._A_at), q, b
+        return H, q, A, b
 
-    def _default_solver(self, P_data: np.ndarray, A_data: np.ndarray) -> ClarabelQp:
-        """A solver with clarabel's defaults built from this tick's data: clarabel
-        equilibrates once, at construction, so a solver built for other data would
-        carry a scaling that fits this problem no better than none."""
-        P, A = self._qp.P_pattern.copy(), self._qp.A_pattern.copy()
-        P.data, A.data = P_data, A_data
-        return ClarabelQp(P, A)
+    def _default_solver(self, H: np.ndarray, A: np.ndarray) -> ClarabelQp:
+        """A solver with clarabel's defaults built from this tick's (dense) H and A:
+        clarabel equilibrates once, at construction, so a solver built for other data
+        would carry a scaling that fits this problem no better than none."""
+        P, A_sparse = self._qp.P_pattern.copy(), self._qp.A_pattern.copy()
+        P.data, A_sparse.data = dense_data(self._qp, H, A)
+        return ClarabelQp(P, A_sparse)
 
     def _fallback(
         self,
