@@ -26,6 +26,5 @@ class LaneKeepPlanner:
     def plan(self, ego: EgoObservation, traffic: Neighbours) -> ReferenceTrajectory:
         if self.lane is None:
             self.lane = ego.lane
-        s = self.road.grid(ego.s, self.cfg.ego.lane_keep_preview)
-        d = self.road.layout.centre(s, self.lane)
-        return self.road.reference(s, d, self.cfg.ego.desired_speed, self.lane)
+        s = self.road.lattice(ego.s, self.cfg.ego.lane_keep_preview)
+        return self.road.lane_reference(s, self.cfg.ego.desired_speed, self.lane)

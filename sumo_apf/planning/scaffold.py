@@ -3,15 +3,18 @@
 ``PlanningRoad`` answers the lane geometry queries (a lane's centre, whether it exists
 along a stretch, whether the ego's footprint reaches into it), holds the road's speed
 profile (``RoadSpeed``) and turns a Frenet plan into the ``ReferenceTrajectory`` the
-tracker reads: sampled on one grid (``reference_grid``) and with its speeds capped by
-eq 16 and the road's cap. The paper's planner (``strategy``), the standard method
-(``baseline``) and lane keeping (``lane_keep``) all plan through it; the descent loop
-they share (the first two) is ``gdm.descend``.
+tracker reads: sampled on one grid (``grid``; ``lattice`` for plans whose lane geometry
+is computed once) and with its speeds capped by eq 16 and the road's cap. The paper's
+planner (``strategy``), the standard method (``baseline``) and lane keeping
+(``lane_keep``) all plan through it; the descent loop they share (the first two) is
+``gdm.descend``.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -25,6 +28,20 @@ BACK = 10.0  # [m] reference kept behind the ego so the tracker can interpolate 
 SPACING = 1.0  # [m] reference sample spacing along s: finer than any lane feature that matters
 _LANE_SAMPLES = 20  # [-] points along a stretch at which a lane's existence is checked
 _MIN_CURVATURE = 1e-9  # [1/m] eq 16 on a straight line: no bound (no 1/0)
+_TWO_PI = 2.0 * math.pi
+
+
+@dataclass(frozen=True)
+class _LaneGeometry:
+    """A lane's centre at the lattice's points: ``ReferenceTrajectory``'s channels and
+    the speed limit there (eq 16 on the centre's curvature, the road's cap)."""
+
+    d: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    yaw: np.ndarray
+    curvature: np.ndarray
+    limit: np.ndarray
 
 
 def anti_slip_speed(curvature: np.ndarray, friction: float) -> np.ndarray:
@@ -42,6 +59,8 @@ class PlanningRoad:
         self.layout = layout
         self.vehicle = vehicle
         self.speed = RoadSpeed(line, layout, params, vehicle)
+        self._lattice_size = math.floor(line.length / SPACING) + 1  # points k SPACING <= length
+        self._lanes: dict[int, _LaneGeometry] = {}  # lane -> its centre on the lattice
 
     # -- lane geometry ------------------------------------------------------------------
 
@@ -76,6 +95,16 @@ class PlanningRoad:
             s = np.array([max(s_ego - 1.0, 0.0), min(s_ego + 1.0, self.line.length)])
         return s
 
+    def lattice(self, s_ego: float, ahead: float) -> np.ndarray:
+        """``grid`` on the points k ``SPACING`` of one lattice along the line: a plan's
+        samples do not move with the ego, and a lane's geometry there is computed once
+        (``lane_reference``)."""
+        first = max(math.ceil((s_ego - BACK) / SPACING), 0)
+        end = min(math.ceil((s_ego + ahead) / SPACING), self._lattice_size)
+        if end - first < 2:
+            return self.grid(s_ego, ahead)
+        return np.arange(first, end) * SPACING
+
     def reference(
         self,
         s: np.ndarray,
@@ -96,3 +125,43 @@ class PlanningRoad:
         road = self.speed if cap is None else cap
         limit = np.minimum(anti_slip_speed(ref.curvature, self.vehicle.friction), road.cap(s, lane))
         return dataclasses.replace(ref, speed=np.minimum(ref.speed, limit))
+
+    def lane_reference(
+        self,
+        s: np.ndarray,
+        v: np.ndarray | float,
+        lane: int,
+        mode: str = "keep",
+        target_id: str = "",
+        info: PlanInfo | None = None,
+    ) -> ReferenceTrajectory:
+        """``reference(s, centre(s, lane), v, lane, ...)`` read from the lane's geometry
+        on the whole lattice, computed at its first use (a plan without a path, nearly
+        every plan, then costs a few slices); ``s`` from ``lattice`` (any other grid
+        goes through ``reference``). On the lattice's inner points the same floats as
+        ``reference``; at the plan's two ends its differences are central too, as they
+        are inside."""
+        first = round(float(s[0]) / SPACING)
+        if s.size < 2 or s[0] != first * SPACING or s[1] - s[0] != SPACING:
+            return self.reference(s, self.centre(s, lane), v, lane, mode, target_id, info)
+        geometry = self._lanes.get(lane)
+        if geometry is None:
+            geometry = self._lanes[lane] = self._lane_geometry(lane)
+        k = slice(first, first + s.size)
+        yaw = geometry.yaw[k]
+        turns = math.floor((yaw[0] + math.pi) / _TWO_PI)  # the first heading in [-pi, pi)
+        v = np.minimum(v, geometry.limit[k])
+        return ReferenceTrajectory(
+            s, geometry.d[k], geometry.x[k], geometry.y[k], yaw - turns * _TWO_PI if turns else yaw,
+            geometry.curvature[k], v, mode, target_id, info or PlanInfo(),
+        )  # fmt: skip
+
+    def _lane_geometry(self, lane: int) -> _LaneGeometry:
+        """``lane``'s centre on the whole lattice, speeds = eq 16 and the road's cap there
+        (read-only: every plan's reference holds views of it)."""
+        s = np.arange(self._lattice_size) * SPACING
+        ref = self.reference(s, self.centre(s, lane), math.inf, lane)
+        geometry = _LaneGeometry(ref.d, ref.x, ref.y, ref.yaw, ref.curvature, ref.speed)
+        for field in dataclasses.fields(geometry):
+            getattr(geometry, field.name).flags.writeable = False
+        return geometry

@@ -487,12 +487,14 @@ class ApfPlanner:
         target_id: str,
         info: PlanInfo,
     ) -> ReferenceTrajectory:
-        s = self.road.grid(ego.s, self.cfg.strategy.plan_length)
+        s = self.road.lattice(ego.s, self.cfg.strategy.plan_length)
+        v = speed_along(s, ego.s, ego.speed, speed, self.cfg.fallback.brake_decel)
+        if path is None and mode != "change":  # on the lane's centre
+            return self.road.lane_reference(s, v, lane, mode, target_id, info)
         d = self.road.centre(s, lane)
         if path is not None:
             on_path = s <= path.s[-1]
             d = np.where(on_path, np.interp(s, path.s, path.d), d)
-        v = speed_along(s, ego.s, ego.speed, speed, self.cfg.fallback.brake_decel)
         target_lane = lane if mode == "change" else -1
         cap = self.road_limit if mode == "change" and is_wall(target_id) else None
         return self.road.reference(s, d, v, lane, mode, target_id, info, target_lane, cap)
