@@ -180,7 +180,8 @@ def test_to_cartesian_is_position_and_heading_bit_for_bit() -> None:
 
 @pytest.mark.parametrize("seed", range(20))
 def test_plain_float_lane_lookups_are_the_array_ones(seed):
-    """has_lane_at, width_at, off_road_at and nearest_lane_at: the array methods' values."""
+    """has_lane_at, width_at, off_road_at, nearest_lane_at, lanes_at and route_end_at:
+    the array methods' values."""
     rng = np.random.default_rng(seed)
     starts = np.sort(rng.uniform(0.0, 500.0, int(rng.integers(1, 6))))
     sections = []
@@ -189,15 +190,21 @@ def test_plain_float_lane_lookups_are_the_array_ones(seed):
         offsets = tuple(np.sort(rng.uniform(-8.0, 8.0, k))) if rng.random() < 0.5 else None
         widths = tuple(rng.uniform(2.5, 4.0, k))
         first = int(rng.integers(0, 3))
-        sections.append(LaneSection(float(s0), widths, offsets=offsets, first_lane=first))
+        ends = tuple(np.where(rng.random(k) < 0.5, rng.uniform(0.0, 600.0, k), np.inf))
+        sections.append(LaneSection(float(s0), widths, offsets=offsets, first_lane=first,
+                                    route_ends=ends))  # fmt: skip
     layout = LaneLayout(sections)
     s_values = np.concatenate([rng.uniform(-20.0, 520.0, 40), starts])
     for s in s_values.tolist():
         for d in rng.uniform(-15.0, 15.0, 4).tolist():
             assert layout.off_road_at(s, d) == float(layout.off_road(s, d))
             assert layout.nearest_lane_at(s, d) == int(layout.nearest_lane(s, d))
+        lanes = layout.lanes_at(s)
+        assert (lanes.start, lanes.stop - 1) == (layout.lowest_lane(s), layout.highest_lane(s))
         for lane in range(-1, layout.max_lanes + 1):
             assert layout.has_lane_at(s, lane) == bool(layout.has_lane(s, lane))
+            if 0 <= lane < layout.max_lanes:
+                assert layout.route_end_at(s, lane) == float(layout.route_end(s, lane))
             if 0 <= lane < layout.max_lanes:
                 assert layout.width_at(s, lane) == float(layout.width(s, lane))
 

@@ -105,6 +105,30 @@ def test_emergency_layer_triggers_on_a_stopped_car_close_ahead_only():
     assert quiet.activations == 0
 
 
+@pytest.mark.parametrize("seed", range(10))
+def test_emergency_layers_plain_float_path_is_the_array_one(seed, monkeypatch):
+    """A tick's few vehicles go through plain floats: the same (a_req, TTC, id) as the
+    array path, ties to the first, with and without a planned path."""
+    from sumo_apf.control import emergency
+
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(1, 12))
+    s = rng.uniform(95.0, 160.0, n)
+    d = rng.choice([0.0, 0.3, 3.5], n)
+    speed = rng.choice([0.0, 5.0, 9.0, rng.uniform(0.0, 20.0)], n)
+    traffic = Neighbours(tuple(f"v{i}" for i in range(n)), s, d, np.zeros(n), speed,
+                         np.zeros(n), np.full(n, 4.5), np.full(n, 1.8), s, d,
+                         np.zeros(n, int))  # fmt: skip
+    path = (np.linspace(90.0, 250.0, 161), np.linspace(0.0, 1.0, 161))
+    for plan in (None, path):
+        plain = EmergencyBrake(EmergencyParams(), VehicleParams())
+        got = plain.required_decel(100.0, 0.0, 12.0, traffic, plan)
+        monkeypatch.setattr(emergency, "PLAIN_FLOAT_MAX", 0)
+        arrays = EmergencyBrake(EmergencyParams(), VehicleParams())
+        assert got == arrays.required_decel(100.0, 0.0, 12.0, traffic, plan)
+        monkeypatch.undo()
+
+
 def test_friction_limited_braking_stops_the_plant_before_the_stopped_car():
     """Closed loop on the nonlinear plant: at 9 m/s, 8.8 m from a stopped car, the layer's
     brake force stops the ego short of it (v^2 / 2 mu g = 4.6 m plus the actuator lag)."""

@@ -22,6 +22,7 @@ import math
 import numpy as np
 
 from sumo_apf.config import GRAVITY, EmergencyParams, VehicleParams
+from sumo_apf.geometry import PLAIN_FLOAT_MAX
 from sumo_apf.perception import Neighbours
 
 
@@ -49,6 +50,8 @@ class EmergencyBrake:
             return 0.0, math.inf, ""
         v = self.vehicle
         in_path, rear = self._in_path(d, traffic, path)
+        if len(traffic) <= PLAIN_FLOAT_MAX:
+            return self._most_demanding(s, speed, traffic, in_path, rear)
         gap = rear - (s + v.cg_to_front)
         closing = speed - traffic.speed
         sel = in_path & (gap > -0.5 * v.length) & (closing > 0.0)
@@ -60,6 +63,26 @@ class EmergencyBrake:
         ttc = np.maximum(gap[sel], 0.0) / closing[sel]
         k = int(np.argmax(a_req))
         return float(a_req[k]), float(np.min(ttc)), traffic.ids[int(np.flatnonzero(sel)[k])]
+
+    def _most_demanding(
+        self, s: float, speed: float, traffic: Neighbours, in_path: np.ndarray, rear: np.ndarray
+    ) -> tuple[float, float, str]:
+        """``required_decel`` for a tick's few vehicles in plain floats: the same
+        arithmetic, the first of equal demands (np.argmax's)."""
+        v, p = self.vehicle, self.params
+        front, overlap = s + v.cg_to_front, -0.5 * v.length
+        a_best, ttc_min, who = -1.0, math.inf, ""
+        for i, inside, r, other in zip(
+            range(len(rear)), in_path.tolist(), rear.tolist(), traffic.speed.tolist(), strict=True
+        ):
+            gap, closing = r - front, speed - other
+            if not (inside and gap > overlap and closing > 0.0):
+                continue
+            a_req = closing * closing / (2.0 * max(gap - p.stop_gap, 0.01))
+            ttc_min = min(ttc_min, max(gap, 0.0) / closing)
+            if a_req > a_best:
+                a_best, who = a_req, traffic.ids[i]
+        return (a_best, ttc_min, who) if a_best >= 0.0 else (0.0, math.inf, "")
 
     def _in_path(self, d: float, traffic: Neighbours, path) -> tuple[np.ndarray, np.ndarray]:
         """(which vehicles overlap the ego's path, their rear bumpers' s [m])."""

@@ -78,6 +78,7 @@ class LaneLayout:
         self._centres_lists = [self._centres[i].tolist() for i in range(len(sections))]
         self._widths_lists = [self._widths[i].tolist() for i in range(len(sections))]
         self._lo_list, self._hi_list = self._lo.tolist(), self._hi.tolist()
+        self._ends_lists = [self._ends[i].tolist() for i in range(len(sections))]
 
     def _section_at(self, s: float) -> int:
         return min(max(bisect_right(self._starts_list, s) - 1, 0), len(self.sections) - 1)
@@ -86,6 +87,18 @@ class LaneLayout:
         """[m] ``centres(s)[lane]`` of one s as a float (NaN where the lane does not exist)."""
         row = self._centres_lists[self._section_at(s)]
         return row[lane] if 0 <= lane < len(row) else math.nan
+
+    def lanes_at(self, s: float) -> range:
+        """The lanes present at one s, rightmost first (``lowest_lane`` .. ``highest_lane``)."""
+        i = self._section_at(s)
+        return range(self._lo_list[i], self._hi_list[i] + 1)
+
+    def route_end_at(self, s: float, lane: int) -> float:
+        """``route_end(s, lane)`` of one s as a float."""
+        i = self._section_at(s)
+        if not self._lo_list[i] <= lane <= self._hi_list[i]:
+            return float(s)
+        return self._ends_lists[i][lane]
 
     def has_lane_at(self, s: float, lane: int) -> bool:
         """``has_lane(s, lane)`` of one s, as a bool."""
@@ -200,7 +213,7 @@ class LaneLayout:
         then the same from there."""
         total = 0
         for _ in range(_MAX_CHAINED_ENDS):
-            end = float(self.route_end(s, lane))
+            end = self.route_end_at(s, lane)
             if not math.isfinite(end):
                 break
             before = max(end - _BEFORE_END, s)

@@ -63,8 +63,8 @@ def lane_end_walls(
     """``traffic`` with a wall for every lane present at ``ego_s`` whose route end lies
     within ``reach`` [m] ahead (the ids ``lane-end:<lane>``)."""
     rows = []
-    for lane in range(int(layout.lowest_lane(ego_s)), int(layout.highest_lane(ego_s)) + 1):
-        end = float(layout.route_end(ego_s, lane))
+    for lane in layout.lanes_at(ego_s):
+        end = layout.route_end_at(ego_s, lane)
         if not math.isfinite(end):
             continue
         needed = abs(layout.changes_needed(ego_s, lane))
