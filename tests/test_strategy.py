@@ -211,6 +211,30 @@ def test_a_forced_merge_waits_at_the_wall_for_a_gap_the_follower_can_keep(speed,
     assert (ref.mode == "change") == merges
 
 
+def test_a_merge_across_at_a_standstill_does_not_wait_for_the_queue_behind_it():
+    """A forced merge committed at walking pace into an empty lane (lane 0 ends at
+    300 m); the ego stops with its centre across the line, and the cars that came up
+    behind it in the target lane stop behind it. It goes on: the flow a merge matches
+    is the one ahead once it is across (matched to the stopped queue too, it planned
+    to stand, the queue with it, for good: SUMO's ramp, seed 10 with ``ca``)."""
+    from sumo_apf.planning.road_hazards import lane_end_walls
+
+    lay = LaneLayout([LaneSection(0.0, (4.0, 4.0), route_ends=(300.0, np.inf))])
+    p = planner(lay)
+    ego = ego_at(270.0, 0.0, 0, speed=3.0)
+    p.plan(ego, lane_end_walls(LINE, lay, ego.s, ego.speed, traffic(), p.cfg.road, 150.0))
+    change = p.change
+    assert change is not None and change.target_lane == 1
+    s = float(change.path.s[np.argmax(change.path.d > 2.5)])
+    d = float(np.interp(s, change.path.s, change.path.d))
+    assert s < 290.0  # the path's centre crosses well before the lane's end
+    ego = ego_at(s, d, 1, speed=0.0)  # on its path, its centre across the line, at rest
+    queue = traffic(("q1", s - 8.0, 4.0, 1, 0.0), ("q2", s - 15.0, 4.0, 1, 0.0))
+    ref = p.plan(ego, lane_end_walls(LINE, lay, ego.s, ego.speed, queue, p.cfg.road, 150.0))
+    assert p.change is change and ref.mode == "change"
+    assert ref.sample(s + 10.0)["speed"] > 2.0
+
+
 @pytest.mark.parametrize("speed, gives_up", [(8.0, True), (25.0, False)])
 def test_a_forced_merge_is_given_up_only_while_the_ego_can_still_wait(speed, gives_up):
     """A merge committed at 200 m into an empty lane (lane 0 ends at 300 m); at 205 m,

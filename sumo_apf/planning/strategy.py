@@ -346,8 +346,16 @@ class ApfPlanner:
         v_max = self.road.speed.desired(ego.s, target_lane, self.cfg.ego.desired_speed)
         v_target = None if start_speed is None else min(start_speed, v_max)
         if merge:  # a merging driver matches the flow it joins, up to the lane's limit
+            desired = v_max
             v_max = max(v_max, float(self.road.layout.speed_limit(ego.s, target_lane)))
             near = np.abs(rel_s) < self.cfg.strategy.target_horizon
+            if ego.lane == target_lane:
+                # Across, the flow it joins is the one ahead (none: its desired speed);
+                # the cars behind follow it. Matched to them too, a merge that had
+                # crossed at a standstill matched the queue it held up, and both stood
+                # for good (SUMO's ramp, seed 10).
+                near &= rel_s >= 0.0
+                v_target = desired
             if near.any():
                 v_target = min(float(np.median(traffic.speed[sel][near])), v_max)
         speed = self.lane_change_speed.plan(
