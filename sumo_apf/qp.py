@@ -231,6 +231,10 @@ class DaqpQp:
     failed warm start is retried cold, and anything but success goes to a clarabel
     solver of the same sparse problem (``settings``), built at the first failure and
     updated in place after that (``fallback=False``: DAQP's own answer).
+    ``trust_infeasible``: a cold start's certificate of primal infeasibility is the
+    answer too, for a QP whose infeasibility is a routine verdict (a gap too small for
+    a lane change), where confirming it with clarabel cost ~3 ms a time; other failures
+    still go to clarabel.
     """
 
     solver = "daqp"
@@ -244,11 +248,13 @@ class DaqpQp:
         fallback: bool = True,
         iter_limit: int = 1000,
         eliminate: np.ndarray | None = None,
+        trust_infeasible: bool = False,
     ) -> None:
         self._P, self._A = patterns(P, A)
         self.n, self.m, self.n_eq = self._P.shape[0], self._A.shape[0], int(n_eq)
         self._settings = settings
         self._use_fallback = fallback
+        self._trust_infeasible = trust_infeasible
         self._clarabel: ClarabelQp | None = None
         self._P_data = self._P.data.astype(float)
         self._A_data = self._A.data.astype(float)
@@ -440,7 +446,7 @@ class DaqpQp:
     ) -> QpResult:
         """DAQP failed (exit flag ``flag``): clarabel on the same problem, if enabled."""
         status = _DAQP_STATUS.get(flag, f"DaqpExit{flag}")
-        if not self._use_fallback:
+        if not self._use_fallback or (self._trust_infeasible and status == "PrimalInfeasible"):
             return QpResult(np.full(self.n, np.nan), status, time.perf_counter() - t0,
                             iterations, self.solver)  # fmt: skip
         if self._clarabel is None:  # built from this problem: clarabel scales it once

@@ -155,6 +155,26 @@ def test_a_failed_daqp_solve_falls_back_to_clarabel(owner):
     assert fell_back > 0 or owner == "LateralMpc"
 
 
+def test_a_trusted_infeasibility_certificate_skips_clarabel_but_failures_do_not():
+    """The lane-change QP's refusals: with ``trust_infeasible`` DAQP's own verdict stands
+    (the same status as clarabel's, no fallback); a solve DAQP fails otherwise (here its
+    iteration limit) still goes to clarabel."""
+    P, A, n_eq, P_data, A_data, q, b = _load("LaneChangeSpeedPlanner")
+    trusting = DaqpQp(P, A, n_eq, settings=default_settings(), trust_infeasible=True)
+    limited = DaqpQp(P, A, n_eq, settings=default_settings(), trust_infeasible=True,
+                     iter_limit=1)  # fmt: skip
+    refused = limited_fell_back = 0
+    for k in range(len(q)):
+        res = trusting.solve(q[k], b[k], P_data=P_data[k], A_data=A_data[k])
+        _, sol = _fresh_default(P, A, n_eq, P_data[k], A_data[k], q[k], b[k])
+        assert res.status == str(sol.status) and not res.fallback, k
+        refused += res.status == "PrimalInfeasible"
+        limited_fell_back += (
+            limited.solve(q[k], b[k], P_data=P_data[k], A_data=A_data[k]).solver == "clarabel"
+        )
+    assert refused > 0 and limited_fell_back > 0
+
+
 def test_a_failed_daqp_tick_of_the_mpc_is_solved_by_clarabel(monkeypatch):
     from sumo_apf import qp
 

@@ -109,7 +109,10 @@ class LaneChangeSpeedPlanner:
         rows = self._rows = double_integrator_rows(z, self.dt)
         # vehicle j, step k: row j N + k, one entry on s_k (+1 behind, -1 ahead, 0 unused)
         rows.below("safety", z.rows(sp.kron(np.ones((capacity, 1)), z.states([1.0, 0.0]))))
-        self._qp = make_qp(self.solver, P, rows.matrix(), rows.n_eq, solver_settings())
+        # infeasible is this QP's routine "not now": DAQP's certificate stands (it agrees
+        # with clarabel's on every recorded refusal, tests/test_qp_settings.py)
+        self._qp = make_qp(self.solver, P, rows.matrix(), rows.n_eq, solver_settings(),
+                           trust_infeasible=True)  # fmt: skip
         pattern = self._qp.A_pattern
         self._A_data = pattern.data.copy()
         j, k = np.meshgrid(np.arange(capacity), np.arange(n), indexing="ij")
