@@ -78,7 +78,8 @@ def test_projection_is_bitwise_the_reference(seed):
 
 @pytest.mark.parametrize("seed", range(30))
 def test_few_points_plain_float_path_is_bitwise_the_reference(seed):
-    """Up to geometry.PLAIN_FLOAT_MAX points take the plain-float Newton loop: the same floats."""
+    """Up to geometry.PLAIN_FLOAT_MAX points take the plain-float Newton loop (the windowed
+    projection and the whole-line one): the same floats."""
     rng = np.random.default_rng(100 + seed)
     line = _random_line(rng)
     n = int(rng.integers(0, PLAIN_FLOAT_MAX + 1))
@@ -87,6 +88,13 @@ def test_few_points_plain_float_path_is_bitwise_the_reference(seed):
     lo, hi = s_true - rng.uniform(0, 20, n), s_true + rng.uniform(-5, 20, n)  # hi < lo too
     for got, want in zip(line.to_frenet_window(x, y, lo, hi),
                          _reference_window(line, x, y, lo, hi), strict=True):  # fmt: skip
+        assert got.dtype == want.dtype and got.shape == want.shape
+        np.testing.assert_array_equal(got, want)
+    p = np.stack([x, y], -1)
+    _, idx = line._tree.query(p)
+    for got, want in zip(line.to_frenet(x, y),
+                         _reference_newton(line, p, line._s_table[idx], 0.0, line.length),
+                         strict=True):  # fmt: skip
         assert got.dtype == want.dtype and got.shape == want.shape
         np.testing.assert_array_equal(got, want)
     if n:  # scalars and broadcasting through the same path

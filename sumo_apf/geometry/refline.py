@@ -341,4 +341,8 @@ class ReferenceLine:
         px, py = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
         p = np.stack([px, py], axis=-1)
         _, idx = self._tree.query(p)
+        if px.ndim == 1 and len(px) <= PLAIN_FLOAT_MAX:  # a few vehicles off the corridor
+            n = len(px)
+            return self._newton_plain(px.tolist(), py.tolist(), self._s_table[idx].tolist(),
+                                      [0.0] * n, [self.length] * n)  # fmt: skip
         return self._newton(p, self._s_table[idx], 0.0, self.length)
