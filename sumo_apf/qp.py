@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, cached_property
 
 import clarabel
 import daqp
@@ -139,7 +139,24 @@ class RowBlocks:
 # ============================================================================ clarabel
 
 
-class ClarabelQp:
+class _DenseData:
+    """What both solvers share: their patterns' ``data`` read from dense arrays."""
+
+    @cached_property
+    def _dense_at(self) -> tuple[np.ndarray, np.ndarray]:
+        """Flat positions, in dense (n, n) P and (m, n) A, of the patterns' entries
+        (P's upper triangle, CSC order), found at the first dense solve."""
+        P, A = self.P_pattern, self.A_pattern
+        return (np.ravel_multi_index(csc_entries(P), P.shape),
+                np.ravel_multi_index(csc_entries(A), A.shape))  # fmt: skip
+
+    def dense_data(self, H: np.ndarray, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(P data, A data) of this solver's patterns read from dense H and A."""
+        P_at, A_at = self._dense_at
+        return H.take(P_at), A.take(A_at)
+
+
+class ClarabelQp(_DenseData):
     """A QP whose pattern is fixed at construction; ``solve`` updates values in place."""
 
     solver = "clarabel"
@@ -199,7 +216,7 @@ class ClarabelQp:
     def solve_dense(self, H: np.ndarray, q: np.ndarray, A: np.ndarray, b: np.ndarray) -> QpResult:
         """``DaqpQp.solve_dense``'s interface: the numbers gathered from the dense arrays
         at the patterns' entries (H's upper triangle)."""
-        P_data, A_data = dense_data(self, H, A)
+        P_data, A_data = self.dense_data(H, A)
         return self.solve(q, b, P_data, A_data)
 
 
@@ -219,7 +236,7 @@ def _all_finite(*arrays: np.ndarray | None) -> bool:
 # ============================================================================ DAQP
 
 
-class DaqpQp:
+class DaqpQp(_DenseData):
     """``ClarabelQp``'s interface on DAQP: the same pattern, data order and result.
 
     The equality rows E x = b_eq are eliminated once (and again only if their numbers
@@ -316,7 +333,7 @@ class DaqpQp:
             return self._non_finite(t0)
         flag, iters, u, active = self._answer(H, A, None, q, b)
         if flag < 0:
-            self._P_data, self._A_data = dense_data(self, H, A)
+            self._P_data, self._A_data = self.dense_data(H, A)
             self._H = self._Ac = None  # the sparse route rebuilds from these numbers
             return self._fall_back(q, b, flag, iters, t0)
         return self._result(flag, iters, u, active, t0)
@@ -492,33 +509,6 @@ def _symmetric_map(upper: sp.csc_matrix) -> _RowMap:
     both = sp.csc_matrix(tagged + sp.triu(tagged, k=1).T)  # mirrored entries share a tag
     both.sort_indices()
     return _RowMap(both, 0, upper.shape[0], tags=both.data.astype(np.int64) - 1)
-
-
-class _DenseEntries:
-    """Flat positions, in dense (n, n) P and (m, n) A, of a solver's pattern entries
-    (P's upper triangle, CSC order): ``gather`` turns dense arrays into new ``data``."""
-
-    def __init__(self, P: sp.csc_matrix, A: sp.csc_matrix) -> None:
-        self._P_at = np.ravel_multi_index(csc_entries(P), P.shape)
-        self._A_at = np.ravel_multi_index(csc_entries(A), A.shape)
-
-    @classmethod
-    def of(cls, qp: ClarabelQp | DaqpQp) -> _DenseEntries:
-        """The positions for ``qp``'s patterns, built at its first dense solve."""
-        entries = qp.__dict__.get("_dense_entries")
-        if entries is None:
-            entries = qp._dense_entries = cls(qp.P_pattern, qp.A_pattern)
-        return entries
-
-    def gather(self, H: np.ndarray, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return H.take(self._P_at), A.take(self._A_at)
-
-
-def dense_data(
-    qp: ClarabelQp | DaqpQp, H: np.ndarray, A: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """(P data, A data) of ``qp``'s patterns read from dense H and A."""
-    return _DenseEntries.of(qp).gather(H, A)
 
 
 def make_qp(

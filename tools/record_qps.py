@@ -73,7 +73,7 @@ def main() -> None:
     def recording_dense(self, H, q, A, b):
         """DAQP's dense route, recorded as sparse data (clarabel's ``solve_dense`` goes
         through its ``solve``, recorded there)."""
-        record(self, q, b, *qp.dense_data(self, H, A))
+        record(self, q, b, *self.dense_data(H, A))
         return dense_solve(self, H, q, A, b)
 
     for cls in classes:

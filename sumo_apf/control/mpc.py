@@ -44,7 +44,7 @@ from sumo_apf.config import LateralMpcParams, QpParams, VehicleParams
 from sumo_apf.control import bicycle
 from sumo_apf.control.bicycle import IDX_PSI, IDX_Y
 from sumo_apf.control.horizon import held_input_map, matrix_powers
-from sumo_apf.qp import ClarabelQp, QpResult, RowBlocks, default_settings, dense_data, make_qp
+from sumo_apf.qp import ClarabelQp, QpResult, RowBlocks, default_settings, make_qp
 
 # rows of C, the outputs [psi, Y] of the state, as a slice (a view, not a gather)
 _OUTPUTS = slice(IDX_PSI, IDX_Y + 1, IDX_Y - IDX_PSI)
@@ -269,7 +269,7 @@ class LateralMpc:
         clarabel equilibrates once, at construction, so a solver built for other data
         would carry a scaling that fits this problem no better than none."""
         P, A_sparse = self._qp.P_pattern.copy(), self._qp.A_pattern.copy()
-        P.data, A_sparse.data = dense_data(self._qp, H, A)
+        P.data, A_sparse.data = self._qp.dense_data(H, A)
         return ClarabelQp(P, A_sparse)
 
     def _fallback(

@@ -65,15 +65,13 @@ class CarFollowingMpc:
         self.a_max = min(ego.max_accel, ego.friction_accel)  # [m/s^2]
         self.a_min = -min(ego.max_decel, ego.friction_accel)  # [m/s^2]
         self.da_max = params.cf_max_jerk * dt  # [m/s^2] |Da| per step
+        # the input acting at step k: a_k, held at a_{Nc-1} after N_c
+        self._held = np.minimum(np.arange(n), nc - 1)
         # [m/s^2] half the jerk limit over the steps a is held (_speed_bounds)
-        self._ramp = 0.5 * self.da_max * (np.minimum(np.arange(n), nc - 1) + 1)
-        self._held = np.minimum(np.arange(n), nc - 1)  # the input acting at step k
+        self._ramp = 0.5 * self.da_max * (self._held + 1)
         self._z = Horizon(n, nc, 1)
         self._A_d, B_d = car_following_matrices(dt, self._th)
-        # the input acting at step k: a_k, held at a_{Nc-1} after N_c
-        hold = sp.csr_matrix(
-            (np.ones(n), (np.arange(n), np.minimum(np.arange(n), nc - 1))), shape=(n, nc)
-        )
+        hold = sp.csr_matrix((np.ones(n), (np.arange(n), self._held)), shape=(n, nc))
         self._rows = _car_following_rows(self._z, self._z.dynamics(self._A_d, B_d, hold),
                                          self._th, params)  # fmt: skip
         P, A, n_eq = self._cost(), self._rows.matrix(), self._rows.n_eq
