@@ -126,27 +126,29 @@ class ReferenceTrajectory:
         return [np.interp(s_query, self.s, getattr(self, name)) for name in names]
 
     @cached_property
-    def _lists(self) -> tuple[list[float], dict[str, list[float]]]:
-        names = ("d", "x", "y", "yaw", "curvature", "speed")
-        return self.s.tolist(), {n: getattr(self, n).tolist() for n in names}
+    def _s_list(self) -> list[float]:
+        # only s as a list (bisect); the channels are read by ``item``: converting all of
+        # them cost more than the few samples a plan's ticks take
+        return self.s.tolist()
 
     def sample_at(self, s_query: float, names: tuple[str, ...]) -> list[float]:
         """Channels at one arc length in plain floats: np.interp's arithmetic, no arrays."""
-        s, channels = self._lists
+        s = self._s_list
         n = len(s)
         x = float(s_query)
         if x <= s[0]:
-            return [channels[name][0] for name in names]
+            return [getattr(self, name).item(0) for name in names]
         if x >= s[-1]:
-            return [channels[name][-1] for name in names]
+            return [getattr(self, name).item(n - 1) for name in names]
         j = bisect_right(s, x) - 1
         if j >= n - 1:
             j = n - 2
         if s[j] == x:
-            return [channels[name][j] for name in names]
+            return [getattr(self, name).item(j) for name in names]
+        s0, s1 = s[j], s[j + 1]
         out = []
         for name in names:
-            fp = channels[name]
-            slope = (fp[j + 1] - fp[j]) / (s[j + 1] - s[j])
-            out.append(slope * (x - s[j]) + fp[j])
+            channel = getattr(self, name)
+            f0, f1 = channel.item(j), channel.item(j + 1)
+            out.append((f1 - f0) / (s1 - s0) * (x - s0) + f0)
         return out

@@ -29,6 +29,8 @@ import psutil
 
 ROOT = Path(__file__).resolve().parent.parent
 BANDS = (1, 10, 30, 50)  # driven vehicles: a step counts for a band within +-15 % (+-1)
+STAGES = ("ego", "planner", "controller", "plant", "ego_frenet", "logging", "perception",
+          "contacts", "sumo_io")  # fmt: skip
 
 
 def measure(end: float, seed: int, share: float) -> dict:
@@ -60,14 +62,23 @@ def measure(end: float, seed: int, share: float) -> dict:
                 cpus.append(cpu)
                 counts.append(len(fleet.active))
             if int(round(libsumo.simulation.getTime() / step)) % 200 == 0:
-                rss.append((libsumo.simulation.getTime(), len(fleet.active),
-                            process.memory_info().rss / 2**20))
+                rss.append(
+                    (
+                        libsumo.simulation.getTime(),
+                        len(fleet.active),
+                        process.memory_info().rss / 2**20,
+                    )
+                )
         summary = fleet.close()
         shutil.rmtree(out)
     finally:
         libsumo.close()
+    timing = summary["timing"]
+    # [us] per driven vehicle per SUMO step, each stage's sum over the run; "ego" holds
+    # planner, controller, plant, ego_frenet and the ego's share of logging
+    per_step = {k: 1e6 * timing[k] / timing["sumo_ticks"] for k in STAGES if k in timing}
     return {"step_s": step, "counts": counts, "walls": walls, "cpus": cpus, "rss_mb": rss,
-            "controlled": summary["controlled_vehicles"]}  # fmt: skip
+            "controlled": summary["controlled_vehicles"], "stages_us": per_step}  # fmt: skip
 
 
 def bands(result: dict) -> list[dict]:
@@ -94,9 +105,13 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--end", type=float, default=240.0, help="simulated seconds (default 240)")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--penetration", type=float, default=1.0,
-                    help="share driven (default 1: every road vehicle); with a long --end "
-                    "and a lower share, vehicles come and go: the memory check")
+    ap.add_argument(
+        "--penetration",
+        type=float,
+        default=1.0,
+        help="share driven (default 1: every road vehicle); with a long --end "
+        "and a lower share, vehicles come and go: the memory check",
+    )
     ap.add_argument("--json", help="also write the figures here")
     args = ap.parse_args(argv)
     result = measure(args.end, args.seed, args.penetration)
@@ -111,13 +126,17 @@ def main(argv: list[str] | None = None) -> int:
                   f"{r['cpu_ms_per_step']:>7.2f}")  # fmt: skip
         else:
             print(f"{r['vehicles']:>7} {0:>6}  (never that many on the road)")
+    print("per driven vehicle and SUMO step [us]:", ", ".join(
+        f"{k} {v:.0f}" for k, v in result["stages_us"].items()))  # fmt: skip
     rss = result["rss_mb"]
     if rss:
         every = max(1, len(rss) // 8)
         print("resident memory [MB] (t [s], vehicles driven):", ", ".join(
             f"{mb:.0f} ({t:.0f}, {n})" for t, n, mb in rss[::every]))  # fmt: skip
     if args.json:
-        Path(args.json).write_text(json.dumps({"bands": rows, "rss_mb": rss}, indent=2))
+        Path(args.json).write_text(
+            json.dumps({"bands": rows, "rss_mb": rss, "stages_us": result["stages_us"]}, indent=2)
+        )
     return 0
 
 

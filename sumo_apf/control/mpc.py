@@ -168,11 +168,13 @@ class LateralMpc:
             return self._fallback(problem.steer, "BadShape", 0.0)
         ref = np.concatenate((problem.psi_ref, problem.y_ref), dtype=float)  # as y stacks
         state = (problem.vy, problem.heading, problem.yaw_rate, problem.lateral)
+        # the reference by its sum (a NaN or an infinity makes it non-finite; angles and
+        # metres cannot overflow it), as the QP layer checks its data
         finite = (
             all(map(math.isfinite, state))
             and math.isfinite(problem.speed)
             and math.isfinite(problem.steer)
-            and np.isfinite(ref).all()
+            and math.isfinite(np.add.reduce(ref))
         )
         if not finite or math.isnan(problem.steer_limit):
             return self._fallback(problem.steer, "NonFinite", 0.0, problem.steer_limit)

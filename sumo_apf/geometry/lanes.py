@@ -81,7 +81,8 @@ class LaneLayout:
         self._ends_lists = [self._ends[i].tolist() for i in range(len(sections))]
 
     def _section_at(self, s: float) -> int:
-        return min(max(bisect_right(self._starts_list, s) - 1, 0), len(self.sections) - 1)
+        # searched after the first start: the clipped section index directly
+        return bisect_right(self._starts_list, s, 1, len(self._starts_list)) - 1
 
     def centre_at(self, s: float, lane: int) -> float:
         """[m] ``centres(s)[lane]`` of one s as a float (NaN where the lane does not exist)."""

@@ -29,6 +29,12 @@ _REPARAM_ITERATIONS = 3  # chord -> arc-length parameter; 3 passes give |c'| = 1
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(8)
 
 
+def _clamp(x: float, lo: float, hi: float) -> float:
+    """``min(max(x, lo), hi)`` of floats, NaN included, without the two calls."""
+    x = lo if lo > x else x
+    return hi if hi < x else x
+
+
 def _dedupe(points: np.ndarray) -> np.ndarray:
     keep = [0]
     for i in range(1, len(points)):
@@ -74,14 +80,15 @@ class _PiecewiseCubic:
 
     def piece(self, u: float) -> tuple[float, list[float]]:
         """(u - break, [c3x, c2x, c1x, c0x, c3y, ...]) of the piece holding scalar u."""
-        i = min(max(bisect_right(self._breaks_list, u) - 1, 0), self._n_pieces - 1)
+        # searched among the interior breaks: the clipped piece index directly
+        i = bisect_right(self._breaks_list, u, 1, self._n_pieces) - 1
         return u - self._breaks_list[i], self._coef[i]
 
     def all_scalar(self, u: float) -> tuple[float, float, float, float, float, float]:
         """(x, y, x', y', x'', y'') at scalar u, in plain floats."""
         # piece() inlined: this runs a few times per neighbour and Newton step
         breaks = self._breaks_list
-        i = min(max(bisect_right(breaks, u) - 1, 0), self._n_pieces - 1)
+        i = bisect_right(breaks, u, 1, self._n_pieces) - 1
         t = u - breaks[i]
         a3, a2, a1, a0, b3, b2, b1, b0 = self._coef[i]
         return (
@@ -252,8 +259,7 @@ class ReferenceLine:
                 g = ex * d1x + ey * d1y
                 dg = (d1x * d1x + d1y * d1y) + (ex * d2x + ey * d2y)
                 step = g / dg if dg > 1e-9 else 0.0
-                s[i] = min(max(s[i] - min(max(step, -_TABLE_SPACING), _TABLE_SPACING), lo[i]),
-                           hi[i])  # fmt: skip
+                s[i] = _clamp(s[i] - _clamp(step, -_TABLE_SPACING, _TABLE_SPACING), lo[i], hi[i])
                 if not abs(step) < _NEWTON_TOLERANCE:
                     converged = False
             if converged:
@@ -273,7 +279,7 @@ class ReferenceLine:
             g = ex * d1x + ey * d1y
             dg = (d1x * d1x + d1y * d1y) + (ex * d2x + ey * d2y)
             step = g / dg if dg > 1e-9 else 0.0
-            s = min(max(s - min(max(step, -_TABLE_SPACING), _TABLE_SPACING), lo), hi)
+            s = _clamp(s - _clamp(step, -_TABLE_SPACING, _TABLE_SPACING), lo, hi)
             if abs(step) < _NEWTON_TOLERANCE:
                 break
         cx, cy, tx, ty, _, _ = all_scalar(s)
