@@ -1,19 +1,23 @@
 """Benchmark of the co-simulation: real-time factor, per-tick stage costs, latencies.
 
     python tools/bench.py                        # all paper scenarios + the dense curve run
+    python tools/bench.py --planners apf --no-floor   # the APF planner alone
     python tools/bench.py --scenarios s1 s3 --repeats 5
     python tools/bench.py --no-dense --source /tmp/base   # another checkout (before/after)
     python tools/bench.py --no-dense --scenarios s1 --scaling   # + 10 / 50 / 200 vehicles
     python tools/bench.py --scenarios --no-dense --qp-floor    # QP solvers alone, recorded QPs
     python tools/bench.py --scenarios s4 --roads      # + the real networks (their own egos)
     python tools/bench.py --scenarios --no-dense --perception 30 50 100 200   # micro-bench
+    python tools/bench.py --scenarios --no-dense --fleet 60   # 1, 10, 30, 50 driven vehicles
 
-Each configuration runs ``--repeats`` times with the APF planner and as often with
-``--planner sumo`` (SUMO alone drives the ego: the floor), each run in its own
-``python -m sumo_apf.cli run`` process. Printed figures are medians over the repeats:
+Each configuration runs ``--repeats`` times with each of ``--planners`` (the APF and the
+standard planner) and as often with ``--planner sumo`` (SUMO alone drives the ego: the
+floor), each run in its own ``python -m sumo_apf.cli run`` process. Printed figures are
+medians over the repeats:
 
-* RTF: simulated s per wall s, as summary.json's ``real_time_factor`` (whole run,
-  start-up and output files included) and over the tick loop alone (``loop``);
+* RTF: simulated s per wall s: of the whole process (interpreter start and imports
+  included), as summary.json's ``real_time_factor`` (the run: start-up and output files
+  included, the process start not) and over the tick loop alone (``loop``);
 * per SUMO step (50 ms), the wall time [ms] of each stage from summary.json's
   ``timing``: SUMO step, SUMO I/O (moveToXY, speeds, presence, collisions),
   perception (neighbour read + Frenet), ego Frenet projection, planner, controller
@@ -26,7 +30,8 @@ Each configuration runs ``--repeats`` times with the APF planner and as often wi
 each with its own ego); ``--network CFG[:EGO]`` any other. ``--perception N ...`` times
 perception (``SumoBridge.detections`` + ``place_on_road`` on a synthetic context-
 subscription result) and the contact check with N vehicles on a real corridor, in
-process.
+process. ``--fleet END`` runs ``tools/bench_fleet.py`` in process: the cost of a SUMO step
+with 1, 10, 30 and 50 vehicles driven by the stack.
 """
 
 from __future__ import annotations
@@ -38,6 +43,7 @@ import platform
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
@@ -89,13 +95,15 @@ def run_once(
             cmd += ["--end", str(end)]
         if ego is not None:
             cmd += ["--ego", ego]
-        if planner == "sumo":
-            cmd += ["--planner", "sumo"]
+        if planner != "apf":
+            cmd += ["--planner", planner]
         env = dict(os.environ)
         if source is not None:
             env["PYTHONPATH"] = f"{source}{os.pathsep}{env.get('PYTHONPATH', '')}"
         # cwd first on sys.path (python -m): run in the checkout being measured
+        began = time.perf_counter()
         proc = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=source or ROOT)
+        process_wall = time.perf_counter() - began
         if proc.returncode != 0:
             raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stderr[-2000:]}")
         summary = json.loads((out / "summary.json").read_text())
@@ -103,7 +111,8 @@ def run_once(
     timing = summary.get("timing", {})
     ticks = max(int(timing.get("sumo_ticks", 0)), 1)
     sim = summary["simulated_duration_s"]
-    row = {"rtf": summary["real_time_factor"], "sim_s": sim, "step_s": sim / ticks}
+    row = {"rtf": summary["real_time_factor"], "sim_s": sim, "step_s": sim / ticks,
+           "rtf_process": sim / process_wall}  # fmt: skip
     loop = sum(timing.get(k, 0.0) for k in ("ego", "sumo_io", "sumo_step", "perception",
                                             "logging", "contacts"))  # fmt: skip
     row["rtf_loop"] = sim / loop if loop > 0 else float("nan")
@@ -126,14 +135,14 @@ def run_once(
     return row
 
 
-def bench(configs, repeats: int, source: Path | None, floor: bool) -> dict[str, dict]:
+def bench(configs, repeats: int, source: Path | None, planners: tuple[str, ...]) -> dict:
     results = {}
     for name, config, end, *ego in configs:
-        for planner in ("apf", "sumo") if floor else ("apf",):
+        for planner in planners:
             rows = []
             for i in range(repeats):
                 rows.append(run_once(config, end, planner, source, *ego))
-                print(f"  {name:8s} {planner:4s} run {i + 1}/{repeats}: "
+                print(f"  {name:8s} {planner:8s} run {i + 1}/{repeats}: "
                       f"RTF {rows[-1]['rtf']:.1f}", file=sys.stderr, flush=True)  # fmt: skip
             results[f"{name}/{planner}"] = pd.DataFrame(rows).median().to_dict()
     return results
@@ -146,7 +155,6 @@ def scaling(counts=(10, 50, 200), cycles: int = 200) -> dict[int, dict]:
     both lanes, 15-25 m/s): the neighbours' Frenet projection (``to_frenet`` + lane, as
     ``place_on_road``) and one APF planning cycle, medians over ``cycles``.
     """
-    import time
 
     from sumo_apf.config import default_config
     from sumo_apf.perception import EgoObservation, Neighbours
@@ -236,7 +244,6 @@ def perception_bench(counts=(30, 50, 100, 200), cycles: int = 300) -> dict[int, 
     """[ms] per SUMO step of perception (``detections`` + ``place_on_road`` on the corridor) and
     the contact check (``controlled.check_contacts``) against the number of vehicles in range,
     on synthetic traffic (``_synthetic_context``); medians over ``cycles``."""
-    import time
     from types import SimpleNamespace
 
     from sumo_apf import controlled
@@ -322,6 +329,7 @@ def print_table(results: dict[str, dict]) -> None:
 
     print(f"{'':28s}" + "".join(c.rjust(width) for c in cols))
     line("simulated [s]", "sim_s", "{:.1f}")
+    line("RTF, with process start [x]", "rtf_process", "{:.1f}")
     line("RTF, whole run [x]", "rtf", "{:.1f}")
     line("RTF, tick loop [x]", "rtf_loop", "{:.1f}")
     line("perceived vehicles (mean)", "perceived", "{:.1f}")
@@ -343,6 +351,9 @@ def main(argv=None) -> int:
     ap.add_argument("--no-dense", action="store_true", help="skip the dense curve run")
     ap.add_argument("--dense-end", type=float, default=DENSE[2], help="[s] end of the dense run")
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--planners", nargs="+", default=["apf", "standard"],
+                    choices=["apf", "standard", "lane-keep"],
+                    help="planners to run (default: apf standard)")  # fmt: skip
     ap.add_argument("--no-floor", action="store_true", help="skip the --planner sumo runs")
     ap.add_argument("--source", type=Path, default=None,
                     help="benchmark the sumo_apf package of another checkout")  # fmt: skip
@@ -372,6 +383,9 @@ def main(argv=None) -> int:
         help="also time perception + contact check with N synthetic vehicles "
         "on a real corridor (in process)",
     )
+    ap.add_argument("--fleet", type=float, default=None, metavar="END",
+                    help="also the mixed-traffic cost: 1, 10, 30 and 50 driven vehicles "
+                    "of the dense curve over END simulated s (tools/bench_fleet.py)")  # fmt: skip
     ap.add_argument("--json", type=Path, default=None, help="write the medians here")
     args = ap.parse_args(argv)
 
@@ -392,7 +406,8 @@ def main(argv=None) -> int:
     args.source = src if args.source else None
     sys.path.insert(0, str(src))  # the in-process modes measure that checkout too
     print(f"source: {src}; medians over {args.repeats} repeats")
-    results = bench(configs, args.repeats, args.source, not args.no_floor)
+    planners = (*args.planners, *(() if args.no_floor else ("sumo",)))
+    results = bench(configs, args.repeats, args.source, planners)
     if results:
         print_table(results)
     if args.scaling:
@@ -420,6 +435,10 @@ def main(argv=None) -> int:
                      + floor["CarFollowingMpc"][f"{solver}_ms"] / timing.planner_dt)  # fmt: skip
             print(f"  {solver}: QPs alone per simulated second {per_s:.1f} ms -> at most "
                   f"{1e3 / per_s:.0f}x real time before SUMO and any Python")  # fmt: skip
+    if args.fleet is not None:
+        from bench_fleet import main as fleet  # tools/, beside this file
+
+        fleet(["--end", str(args.fleet)])
     if args.json:
         args.json.write_text(json.dumps({"machine": machine(), "results": results}, indent=2))
     return 0

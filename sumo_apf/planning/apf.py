@@ -240,64 +240,84 @@ class HazardField:
         gs, gd, _ = self.gradient_hessian_at(s, d)
         return gs, gd
 
+    @cached_property
+    def _point_terms(self) -> tuple:
+        """What ``gradient_hessian_at`` reads per call, gathered once per field: each
+        product of constants as the per-call expression formed it (the same floats)."""
+        p = self.params
+        pt, c1, c2 = p.repulsion_threshold, p.repulsion_s, p.repulsion_d
+        obstacles = tuple((o.s, o.d) for o in self.obstacles)
+        # exp(e) > 2 P_t cannot hold below this exponent (exp is accurate to an ulp):
+        # the far obstacles skip their exp, the near ones take the exact test
+        cutoff = math.log(2.0 * pt) - 1e-9 if pt > 0.0 else -math.inf
+        return (
+            obstacles, tuple(o[0] for o in obstacles), 0.5 * p.attraction_offset,
+            2.0 * p.edge_wall_gain, p.lane_line_height,
+            p.attraction_scale, -c1, c2, 2.0 * pt, 1.0 - pt, 2.0 * c1, 2.0 * c2,
+            4.0 * c2 * c2, cutoff,
+        )  # fmt: skip
+
     def gradient_hessian_at(self, s: float, d: float) -> tuple[float, float, float]:
         """(dP_U/ds, dP_U/dd, d2P_U/dd2) at one point, in plain floats.
 
         The lateral second derivative lets the gradient descent take stable lateral steps
         in the stiff valleys of the lane profile (gdm.py); the |.| of P_A contributes 0.
         """
-        p = self.params
+        (obstacles, obstacle_s, half_offset, two_kw, line_height, scale, neg_c1, c2,
+         twice_pt, one_less_pt, two_c1, two_c2, four_c2c2, cutoff) = self._point_terms  # fmt: skip
         s, d = float(s), float(d)
         starts, secs = self._sections
         sec = secs[max(bisect.bisect_right(starts, s) - 1, 0)]
         lines, n = sec.lines, len(sec.widths)
-        k_w = p.edge_wall_gain
         # A(d) and the wall
         dwall = hwall = 0.0
         if d <= lines[0]:
             a_d, da_d, dda_d = 1.0, 0.0, 0.0
-            dwall, hwall = -2.0 * k_w * (lines[0] - d), 2.0 * k_w
+            dwall, hwall = -two_kw * (lines[0] - d), two_kw
         elif d >= lines[-1]:
             a_d, da_d, dda_d = 1.0, 0.0, 0.0
-            dwall, hwall = 2.0 * k_w * (d - lines[-1]), 2.0 * k_w
+            dwall, hwall = two_kw * (d - lines[-1]), two_kw
         else:
             i = min(bisect.bisect_right(lines, d) - 1, n - 1)
             c, w = sec.centres[i], sec.widths[i]
-            if d >= c:
-                h = p.lane_line_height if i + 1 < n else 1.0
-            else:
-                h = 1.0 if i == 0 else p.lane_line_height
+            inner = i + 1 < n if d >= c else i > 0  # its half towards an inner lane line
+            h = line_height if inner else 1.0
             phase = 2.0 * math.pi * (d - c) / w
             a_d = 0.5 * h * (1.0 - math.cos(phase))
             da_d = h * math.pi / w * math.sin(phase)
             dda_d = 2.0 * h * (math.pi / w) ** 2 * math.cos(phase)
-        # A(s)
+        # A(s): the obstacle nearest in s (the first of equals, as min(key=abs))
         a_s, da_s = 1.0, 0.0
-        if self.obstacles:
-            rel = min((s - o.s for o in self.obstacles), key=abs)
-            dist, (sd, st) = abs(rel), self._ramp
+        ga_s = 0.0
+        if obstacles:
+            rel = s - obstacle_s[0]
+            dist = abs(rel)
+            for o_s in obstacle_s[1:]:
+                r = s - o_s
+                if abs(r) < dist:
+                    rel, dist = r, abs(r)
+            sd, st = self._ramp
             if dist <= sd:
                 a_s = 0.0
             elif dist < st:
                 a_s, da_s = (dist - sd) / (st - sd), math.copysign(1.0, rel) / (st - sd)
+            lon = s - obstacle_s[0] - half_offset
+            ga_s = (lon > 0) - (lon < 0)
         # P_A
-        scale = p.attraction_scale
         lat = d - sec.centres[min(max(self.target_lane - sec.first_lane, 0), n - 1)]
         ga_d = (lat > 0) - (lat < 0)
-        ga_s = 0.0
-        if self.obstacles:
-            lon = s - self.obstacles[0].s - 0.5 * p.attraction_offset
-            ga_s = (lon > 0) - (lon < 0)
         # P_O
-        pt, c1, c2 = p.repulsion_threshold, p.repulsion_s, p.repulsion_d
         go_s = go_d = ho_d = 0.0
-        for o in self.obstacles:
-            ds, dd = s - o.s, d - o.d
-            g = math.exp(-c1 * ds * ds - c2 * dd * dd)
-            if g > 2.0 * pt:
-                go_s -= 2.0 * c1 * ds * g / (1.0 - pt)
-                go_d -= 2.0 * c2 * dd * g / (1.0 - pt)
-                ho_d += (4.0 * c2 * c2 * dd * dd - 2.0 * c2) * g / (1.0 - pt)
+        for o_s, o_d in obstacles:
+            ds, dd = s - o_s, d - o_d
+            e = neg_c1 * ds * ds - c2 * dd * dd
+            if e < cutoff:
+                continue
+            g = math.exp(e)
+            if g > twice_pt:
+                go_s -= two_c1 * ds * g / one_less_pt
+                go_d -= two_c2 * dd * g / one_less_pt
+                ho_d += (four_c2c2 * dd * dd - two_c2) * g / one_less_pt
         return (
             da_s * a_d + ga_s / scale + go_s,
             a_s * da_d + dwall + ga_d / scale + go_d,

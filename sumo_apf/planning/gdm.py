@@ -166,8 +166,9 @@ def descend(
     steps = 0
     d_t = float(field.target_centre(s))
     s_next_section = _next_section_start(field, s)
+    gradient_hessian_at = field.gradient_hessian_at
     while steps < p.max_steps:
-        gs, gd, hdd = field.gradient_hessian_at(s, d)
+        gs, gd, hdd = gradient_hessian_at(s, d)
         if goal_s is not None:  # swap the field's aim for the goal ahead (s < goal_s here)
             if aim is not None:
                 gs -= ((s > aim) - (s < aim)) / scale
@@ -190,8 +191,11 @@ def descend(
         if s >= s_next_section:  # the target centre may move at a section boundary
             d_t = float(field.target_centre(s))
             s_next_section = _next_section_start(field, s)
-        if any(abs(s - bs) <= hl and abs(d - bd) <= hw for bs, bd, hl, hw in boxes):
-            trapped = True  # the clamp pushed the path into an obstacle: a local minimum
+        for bs, bd, hl, hw in boxes:
+            if abs(s - bs) <= hl and abs(d - bd) <= hw:
+                trapped = True  # the clamp pushed the path into an obstacle: a local minimum
+                break
+        if trapped:
             break
         converged = (s >= aim and abs(d - d_t) <= tol) if goal_s is None else s >= goal_s
         if converged:
