@@ -254,7 +254,8 @@ class BaselineParams:
 @dataclass(frozen=True)
 class QpParams:
     """Which solver takes the small dense QPs (lateral MPC, car-following MPC,
-    lane-change speed QP); the GDM and road smoothing QPs are always clarabel's."""
+    lane-change speed QP, the standard method's eq 34); the GDM and road smoothing QPs
+    are always clarabel's."""
 
     solver: str = "daqp"  # "daqp" (falls back to clarabel on any failure) or "clarabel"
 

@@ -2,7 +2,7 @@
 (``qp.DaqpQp``, the equalities eliminated) reproduces clarabel's.
 
 ``tests/data/qps_<owner>.npz`` hold QPs recorded along the paper scenarios S1 and S3
-by ``tools/record_qps.py`` (evenly spaced over the run; one sparsity pattern per file).
+(and S5-2 with the standard method, for eq 34) by ``tools/record_qps.py`` (evenly spaced over the run; one sparsity pattern per file).
 Each is solved by a fresh solver with ``qp.default_settings`` and by one persistent
 solver with the owner's tuned settings, built from the data the run's solver was built
 with (clarabel equilibrates once, then keeps that scaling) and updated in place as in
@@ -41,6 +41,7 @@ TUNED = {
     "LateralMpc": mpc.solver_settings,
     "CarFollowingMpc": speed_qp.solver_settings,
     "LaneChangeSpeedPlanner": speed_qp.solver_settings,
+    "OptimalVelocityPlanner": speed_qp.solver_settings,  # the standard method's eq 34
 }
 TOLERANCE = 1e-6  # [-] on the relative objective and the MPC's minimiser
 SPEED_TOLERANCE = 1e-3  # [m/s] on the speed QPs' planned speeds

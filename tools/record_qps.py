@@ -2,11 +2,12 @@
 
     python tools/record_qps.py            # writes tests/data/qps_<Owner>.npz
 
-Runs S1 and S3 with the paper's planner and keeps solves of each persistent QP (at
-most ``--keep``, evenly spaced) by the class that owns it (the lateral MPC, the
-car-following MPC, the lane-change speed QP), whichever solver (``qp.ClarabelQp`` or
-``qp.DaqpQp``) it runs on: the sparse pattern, P and A data, q and b. Re-run it
-whenever a QP's formulation changes; the test then checks the tuned clarabel settings
+Runs S1 and S3 with the paper's planner and S5-2 with the standard method, and keeps
+solves of each persistent QP (at most ``--keep``, evenly spaced) by the class that owns
+it (the lateral MPC, the car-following MPC, the lane-change speed QP, eq 34's optimal
+velocity planner), whichever solver (``qp.ClarabelQp`` or ``qp.DaqpQp``) it runs on: the
+sparse pattern, P and A data, q and b. Re-run it whenever a QP's formulation changes
+(``--owners X`` rewrites only X's set); the test then checks the tuned clarabel settings
 against the defaults, and DAQP against clarabel, on the new set.
 """
 
@@ -25,15 +26,18 @@ from sumo_apf.cosim import RunRequest, run
 from sumo_apf.scenario import load_scenario, write_sumo_files
 
 ROOT = Path(__file__).resolve().parent.parent
-SCENARIOS = ("paper_s1", "paper_s3")
+SCENARIOS = (("paper_s1", "apf"), ("paper_s3", "apf"), ("paper_s5_2", "standard"))
 # owners whose tuned settings tests/test_qp_settings.py checks
-KEPT_OWNERS = ("LateralMpc", "CarFollowingMpc", "LaneChangeSpeedPlanner")
+KEPT_OWNERS = ("LateralMpc", "CarFollowingMpc", "LaneChangeSpeedPlanner",
+               "OptimalVelocityPlanner")  # fmt: skip
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--keep", type=int, default=60, help="QPs kept per owner, evenly spaced")
     ap.add_argument("--out", type=Path, default=ROOT / "tests" / "data")
+    ap.add_argument("--owners", nargs="+", default=KEPT_OWNERS, choices=KEPT_OWNERS,
+                    help="write only these owners' sets (default: all)")  # fmt: skip
     args = ap.parse_args()
 
     owners: dict[int, str] = {}
@@ -80,15 +84,15 @@ def main() -> None:
         cls.__init__, cls.solve = recording(cls)
     qp.DaqpQp.solve_dense = recording_dense
     with tempfile.TemporaryDirectory() as tmp:
-        for name in SCENARIOS:
+        for name, planner in SCENARIOS:
             sc = load_scenario(ROOT / "scenarios" / f"{name}.toml")
-            folder = Path(tmp) / name
+            folder = Path(tmp) / f"{name}-{planner}"
             run(RunRequest(sumocfg=write_sumo_files(sc, folder / "scenario"), out_dir=folder,
-                           end=sc.end, seed=sc.seed, config=sc.config,
+                           end=sc.end, seed=sc.seed, planner=planner, config=sc.config,
                            scripted=sc.obstacles))  # fmt: skip
 
     for name, rows in kept.items():
-        if name not in KEPT_OWNERS:
+        if name not in KEPT_OWNERS or name not in args.owners:
             continue
         first = rows[0][0]
         # one pattern per file: the QPs of the first instance's shape

@@ -90,7 +90,7 @@ from sumo_apf.planning.speed_qp import (
     speed_along,
 )
 from sumo_apf.profiling import PLAN_STAGES, StageClock
-from sumo_apf.qp import PersistentQp
+from sumo_apf.qp import PersistentQp, make_qp
 from sumo_apf.reference import PlanInfo, ReferenceTrajectory
 
 # ============================================================================ eq 34
@@ -102,10 +102,11 @@ class OptimalVelocityPlanner:
     Rows: the lane-change QP's double integrator (``speed_qp.double_integrator_rows``:
     the dynamics from x_0 = [0, v_0], then v_k <= cap_k, -v_k <= -v_min, a_k <= a_max,
     -a_k <= -a_min). P is constant: 2 rho_1 on s_N, 2 rho_2 dt on each v_k, 2 rho_3 dt
-    on each a_k.
+    on each a_k. Solved by ``solver`` (``qp.solver``: DAQP on the condensed problem,
+    clarabel behind it, as the planner's speed QPs).
     """
 
-    def __init__(self, params: BaselineParams) -> None:
+    def __init__(self, params: BaselineParams, solver: str = "daqp") -> None:
         if not params.dt > 0 or params.horizon < 2:
             raise ValueError("eq 34 needs dt > 0 and horizon >= 2")
         self.params = params
@@ -118,7 +119,7 @@ class OptimalVelocityPlanner:
         p_x[z.first][-1] = 2.0 * params.weight_terminal  # s_N
         P = sp.diags(np.r_[p_x, np.full(n, 2.0 * params.weight_accel * dt)], format="csc")
         rows = self._rows = double_integrator_rows(z, dt)
-        self._qp = PersistentQp(P, rows.matrix(), n_eq=rows.n_eq, settings=solver_settings())
+        self._qp = make_qp(solver, P, rows.matrix(), rows.n_eq, solver_settings())
         self._A_d, _ = double_integrator(dt)
         b = np.zeros(rows.m)
         b[rows["v_min"]] = -float(params.min_speed)
@@ -302,7 +303,7 @@ class StandardPlanner:
         self.cfg = cfg
         self.road = PlanningRoad(line, layout, cfg.road, cfg.vehicle)
         self.params: BaselineParams = cfg.baseline
-        self.speed_planner = OptimalVelocityPlanner(self.params)
+        self.speed_planner = OptimalVelocityPlanner(self.params, cfg.qp.solver)
         self.smoother = ReplannedSmoother(cfg.apf, self.params.path_length + cfg.apf.settle_length)
         self.last: StandardPlan | None = None
         self.clock = StageClock(*PLAN_STAGES)  # [s] wall time of its path and speed parts
