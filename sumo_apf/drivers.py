@@ -31,11 +31,14 @@ class FrenetTrack:
     """The ego's (s, d), each projection searched near the last one (warm start).
 
     The window covers what the ego can drive between two calls, so a route that passes
-    near itself (a loop, a second lap on the same edges, a hairpin) keeps s continuous.
+    near itself (a loop, a second lap on the same edges, a hairpin) keeps s continuous:
+    AHEAD, or twice the straight distance moved since the last call where that is more
+    (a SUMO step of 1 s at 30 m/s: the window of 20 m held s back by ~10 m a step, and
+    SUMO's own driving was reported off the road).
     """
 
     BEHIND = 10.0  # [m] the window starts this far behind the last s
-    AHEAD = 20.0  # [m] and ends this far ahead (> 40 m/s x 0.05 s, with room for error)
+    AHEAD = 20.0  # [m] and ends at least this far ahead (> 40 m/s x 0.05 s, with room)
 
     def __init__(self, line: ReferenceLine, s_start_max: float) -> None:
         self.line = line
@@ -47,10 +50,11 @@ class FrenetTrack:
         memo = self._memo
         if memo is not None and memo[0] == x and memo[1] == y:
             return memo[2], memo[3]
-        if self._s is None:
+        if self._s is None or memo is None:
             lo, hi = self._first_window
         else:
-            lo, hi = self._s - self.BEHIND, self._s + self.AHEAD
+            moved = math.hypot(x - memo[0], y - memo[1])
+            lo, hi = self._s - self.BEHIND, self._s + max(self.AHEAD, 2.0 * moved)
         s, d = self.line.frenet_near(x, y, lo, hi)
         self._s = s
         self._memo = (x, y, s, d)

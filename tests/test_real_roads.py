@@ -126,13 +126,15 @@ def test_exit_route_needs_changes_toward_the_exit_from_any_lane():
     assert min(needed) <= -2  # from the left lane: two changes to the exit lane
 
 
-def test_projection_keeps_s_continuous_over_two_laps_of_a_ring():
+@pytest.mark.parametrize("step", [1.0, 40.0])  # [m] between calls: 40 m/s at 1 s SUMO steps
+def test_projection_keeps_s_continuous_over_two_laps_of_a_ring(step):
     net = read_net(ROADS / "ring_two_laps/ring_two_laps.net.xml")
     route = ["in", "r0", "r1", "r2", "r3", "r0", "r1", "r2", "r3", "r0", "out"]
     geo = route_geometry(net, route)
     line, lay = geo.line, geo.layout
-    # drive lane 0's centre along the whole route, 1 m a step, as the ego would
-    s_true = np.arange(1.0, line.length - 1.0, 1.0)
+    # drive lane 0's centre along the whole route, ``step`` m between calls, as the ego
+    # would at SUMO steps of 0.05 to 1 s
+    s_true = np.arange(1.0, line.length - 1.0, step)
     x, y = line.to_cartesian(s_true, lay.centre(s_true, int(lay.lowest_lane(5.0))))
     track = FrenetTrack(line, net.getEdge("in").getLength() + 30.0)
     s_seen = np.array([track(float(a), float(b))[0] for a, b in zip(x, y, strict=True)])
