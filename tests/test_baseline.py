@@ -125,6 +125,20 @@ def test_coupled_field_traps_the_path_behind_the_right_obstacle():
     assert p.last.speed.a[0] < -4.0  # eq 34 brakes hard for the short path
 
 
+@pytest.mark.parametrize("yaw", [0.1, 0.2, 0.3])
+def test_a_path_replanned_from_an_ego_heading_for_the_edge_stays_on_the_road(yaw):
+    """The smoothing's range is widened near the ego on the side its heading points to;
+    the road's edges still bound it. Without them an ego in the left lane heading left
+    got a path off the road, followed it, and the next cycle's path went further (a
+    generated motorway: d = 8.5 m on a road whose left edge is at 4.8 m)."""
+    p = planner()
+    d0 = 4.5  # in the left lane (centre 4 m, edge 6 m), its footprint on the road
+    ref = p.plan(ego_at(100.0, d0, 1, yaw=yaw), traffic(("o", 160.0, 4.0, 1, 15.0)))
+    on_road = 6.0 - 0.5 * VEH.width
+    ahead = ref.s > 100.0
+    assert np.max(ref.d[ahead]) <= on_road + 1e-6
+
+
 def test_blocked_road_stops_before_the_obstacles():
     """Both lanes blocked by static cars: the path is trapped, eq 34 brakes to its end."""
     cars = [("r", 80.0, 0.0, 0.0), ("l", 80.0, 4.0, 0.0)]

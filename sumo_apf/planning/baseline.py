@@ -33,8 +33,8 @@ Path, each cycle:
    would stop or turn back): that point, the edge of the local minimum, is the end of
    the planned path.
 4. Smoothing (``ReplannedSmoother``): the smoothing objective of ``gdm.smooth``, pinned
-   at the ego's position and heading only, with its no-overshoot range and clearance
-   bounds but no d'' = 0 at the ego and no pinned end (see the class). d(s) is C2 and
+   at the ego's position and heading only, with its no-overshoot range, clearance and
+   road-edge bounds but no d'' = 0 at the ego and no pinned end (see the class). d(s) is C2 and
    starts along the ego's heading; the cycle-to-cycle changes of a re-planned GDM path
    (Fig. 4c) stay, they are the method's. Beyond the path's end the reference holds
    its last offset.
@@ -77,6 +77,7 @@ from sumo_apf.planning.gdm import (
     descend,
     difference,
     keep_clear,
+    keep_on_road,
     smoothing_settings,
 )
 from sumo_apf.planning.scaffold import PlanningRoad
@@ -196,21 +197,21 @@ class ReplannedSmoother:
 
         min  sum h (d_i - d_raw,i)^2  +  l^6 sum h (Delta^3 d_i / h^3)^2,   l = max(l_min, v tau)
 
-    s.t. d = d0 and d' = start_slope at the ego; d = d_raw,end on the last three
-    samples (d' = d'' = 0 there); min(d_raw) <= d <= max(d_raw) (no overshoot, no
-    swerve the wrong way; near the ego widened by l |start_slope| on the side its
-    heading points to); and for every obstacle the raw path passes, on the side it
-    passes, the footprint gap lateral_clearance while they overlap in s. As in
-    ``gdm.smooth``, except: no d'' = 0 at the ego (a path re-planned from the ego every
-    50 ms under that pin starts straight every cycle and, followed exactly, never
-    turns) and no curvature rows (the reference's speed is capped by eq 16). Without the
-    range bounds the spline rings (a dip the wrong way before a lane change) and a
-    re-planned path keeps the ego in that dip. Without the heading pin the path may
-    start at any angle and, followed exactly in closed loop (scenario 5.2), made
-    lateral steps of ~40 m/s^2; with it the peak is ~1.5 m/s^2, at the price of an
-    overshoot of up to ~0.6 m past the target centre (the ego's heading carries it on
-    while the re-planned path asks it to settle). The grid is fixed, so P and A keep
-    their pattern; a call writes P's values (l), q and b.
+    s.t. d = d0 and d' = start_slope at the ego; d = d_raw,end on the last three samples
+    (d' = d'' = 0 there); min(d_raw) <= d <= max(d_raw) (no overshoot, no swerve the wrong way;
+    near the ego widened by l |start_slope| on the side its heading points to); and for
+    every obstacle the raw path passes, on the side it passes, the footprint gap
+    lateral_clearance while they overlap in s; the footprint within the road's edges
+    (``gdm.keep_on_road``). As in ``gdm.smooth``, except: no d'' = 0 at the ego (a path
+    re-planned from the ego every 50 ms under that pin starts straight every cycle and,
+    followed exactly, never turns) and no curvature rows (the reference's speed is capped by
+    eq 16). Without the range bounds the spline rings (a dip the wrong way before a lane
+    change) and a re-planned path keeps the ego in that dip. Without the heading pin the
+    path may start at any angle and, followed exactly in closed loop (scenario 5.2), made
+    lateral steps of ~40 m/s^2; with it the peak is ~1.5 m/s^2, at the price of an overshoot
+    of up to ~0.6 m past the target centre (the ego's heading carries it on while the
+    re-planned path asks it to settle). The grid is fixed, so P and A keep their pattern; a
+    call writes P's values (l), q and b.
     """
 
     def __init__(self, apf: ApfParams, length: float) -> None:
@@ -236,14 +237,11 @@ class ReplannedSmoother:
         self.offsets = self.h * np.arange(n)  # [m] grid from the ego
 
     def smooth(
-        self,
-        raw: Descent,
-        speed: float,
-        start_slope: float,
-        obstacles: tuple[Obstacle, ...],
+        self, field: HazardField, raw: Descent, speed: float, start_slope: float,
         vehicle: VehicleParams,
-    ) -> tuple[np.ndarray, np.ndarray, bool]:
-        """(s, d, ok): the smoothed path; ok False (raw path returned) if the QP failed."""
+    ) -> tuple[np.ndarray, np.ndarray, bool]:  # fmt: skip
+        """(s, d, ok): the smoothed path over ``field``'s road and obstacles; ok False
+        (raw path returned) if the QP failed."""
         p, h, n = self.apf, self.h, self.n
         s0, d0 = float(raw.s[0]), float(raw.d[0])
         s = s0 + self.offsets
@@ -252,7 +250,10 @@ class ReplannedSmoother:
         early = self.offsets <= 3.0 * ell
         lo = np.full(n, raw.d.min()) + np.where(early, min(start_slope, 0.0) * ell, 0.0)
         hi = np.full(n, raw.d.max()) + np.where(early, max(start_slope, 0.0) * ell, 0.0)
-        keep_clear(s, raw, obstacles, vehicle, p, lo, hi)
+        keep_clear(s, raw, field.obstacles, vehicle, p, lo, hi)
+        # the footprint on the road: the heading's widening alone let a path re-planned
+        # from an ego heading for the edge run off it, further each cycle
+        keep_on_road(s, field, vehicle, np.where(early, d0, np.nan), lo, hi)
         lo[0] = min(lo[0], d0)
         hi[0] = max(hi[0], d0)
         if np.any(lo > hi):
@@ -372,8 +373,7 @@ class StandardPlanner:
             goal = ego.s + params.path_length
             raw = coupled_descent(field, ego.s, ego.d, goal, cfg.vehicle)
             d_raw = raw.descent
-            s, d, feasible = self.smoother.smooth(d_raw, ego.speed, slope, obstacles,
-                                                  cfg.vehicle)  # fmt: skip
+            s, d, feasible = self.smoother.smooth(field, d_raw, ego.speed, slope, cfg.vehicle)
             path = GdmPath(s, d, d_raw.converged, d_raw.steps, feasible, d_raw.s, d_raw.d)
             path_end = float(d_raw.s[-1] - ego.s) if raw.trapped else params.path_length
             s_ref, d_ref = self._reference_path(ego, path)
