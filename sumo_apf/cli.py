@@ -378,8 +378,15 @@ def _cmd_batch(args: argparse.Namespace) -> int:
     return 0
 
 
+class _OneLineParser(argparse.ArgumentParser):
+    """argparse's refusals in one line (not the usage first), exit code 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _OneLineParser(
         prog="sumo-apf",
         description="Co-simulate the structured-road APF planner and MPC tracker in SUMO traffic.",
     )

@@ -106,6 +106,8 @@ def _simulate(request: RunRequest, sumo_cfg, net, select: Selection, end, option
     scripts = SpeedScripts(request.scripted)
     with SumoSession(sumo_cfg, request.seed, request.gui, options) as session:
         api = session.api
+        if select.vtype:
+            _check_vtype(api, select.vtype, request.sumocfg)
         fleet = Fleet(api, net, select, cfg, request.planner, request.seed,
                       str(request.sumocfg), request.desired_speed_from_sumo,
                       request.out_dir)  # fmt: skip
@@ -130,6 +132,15 @@ def _selection(request: RunRequest) -> Selection:
     if request.ego_type:
         return Selection(vtype=request.ego_type)
     return Selection(ids=request.ego_ids or (request.ego_id,))
+
+
+def _check_vtype(api, vtype: str, where) -> None:
+    """Refuse an --ego-type the simulation does not define (before anything is written:
+    such a run would drive nobody)."""
+    known = api.vehicletype.getIDList()
+    if vtype not in known:
+        raise InputError(f"{where}: no vType '{vtype}' in the simulation "
+                         f"(its vTypes: {', '.join(sorted(known))})")  # fmt: skip
 
 
 def _await_first(api, fleet: Fleet, request: RunRequest, sumo_cfg, end, scripts) -> None:

@@ -43,7 +43,10 @@ def calls(monkeypatch):
 
 
 def refused(capsys, argv, *fragments) -> str:
-    code = main([str(a) for a in argv])
+    try:
+        code = main([str(a) for a in argv])
+    except SystemExit as exc:  # argparse's refusals exit from parse_args
+        code = exc.code
     err = capsys.readouterr().err
     lines = err.strip().splitlines()
     assert code == 2, err
@@ -80,6 +83,25 @@ def test_hazard_map_at_and_batch_timeout_nan_are_refused(tmp_path, capsys):
     refused(capsys, ["hazard-map", STRAIGHT, "--at=nan"], "--at")
     refused(capsys, ["batch", tmp_path / "x.toml", "--out", tmp_path / "b", "--timeout=inf"],
             "--timeout")  # fmt: skip
+
+
+ARGUMENT_ERRORS = [["--penetration", "1.5"], ["--penetration", "x"],
+                   ["--ego", "a", "--ego-type", "b"], ["--no-such-flag"]]  # fmt: skip
+
+
+@pytest.mark.parametrize("argv", ARGUMENT_ERRORS)
+def test_argument_errors_are_one_line_not_the_usage(tmp_path, capsys, calls, argv):
+    out = tmp_path / "o"
+    line = refused(capsys, ["run", STRAIGHT, *argv, "--out", out], "sumo-apf", "error:")
+    assert "--help" in line and calls == [] and not out.exists()
+
+
+def test_an_ego_type_the_simulation_does_not_define_is_refused(tmp_path, capsys):
+    out = tmp_path / "o"  # the real run (SUMO): the vType is looked up before anything
+    argv = ["run", NETWORKS / "curve_dense.sumocfg", "--ego-type", "nosuch", "--end", "5",
+            "--out", out]  # fmt: skip
+    refused(capsys, argv, "no vType 'nosuch'", "car, ego_type, truck")
+    assert not out.exists()
 
 
 # -- a refused run leaves no folder of its own ---------------------------------------------
