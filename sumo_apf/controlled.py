@@ -38,6 +38,7 @@ from sumo_apf.planning.road_speed import steerable_curvature
 from sumo_apf.planning.strategy import ApfPlanner
 from sumo_apf.profiling import StageClock
 from sumo_apf.recorder import ColumnLog
+from sumo_apf.run_summary import U_TURN_ENDING
 from sumo_apf.sensing import make_perception, perception_summary, planner_view
 from sumo_apf.sumo.bridge import SumoBridge, sized_like
 from sumo_apf.sumo.network import RouteGeometry, check_speed, route_geometry
@@ -181,9 +182,10 @@ class ControlledVehicle:
         vtype = bridge.ego_vtype()
         cfg = dataclasses.replace(cfg, vehicle=sized_like(cfg.vehicle, vtype, vid))
         bridge.vehicle = cfg.vehicle
-        self._check_route_ahead(setup.where, cfg)
+        edges, self.turns_back_at = before_u_turn(setup.net, tuple(api.vehicle.getRoute(vid)))
+        self._check_route_ahead(setup.where, cfg, edges[-1])
         curvature = steerable_curvature(cfg.vehicle, cfg.road)
-        route = setup.route(tuple(api.vehicle.getRoute(vid)), vtype.vclass, curvature)
+        route = setup.route(edges, vtype.vclass, curvature)
         if setup.desired_speed_from_sumo:
             cfg = _own_speed(cfg, bridge.own_speed(route.speed_limit))
         # SUMO's own speed (its speedFactor on the limits) and SUMO's own driving need no
@@ -211,7 +213,8 @@ class ControlledVehicle:
                                   self.trajectory, self.frenet)  # fmt: skip
         self.info = {
             "depart_time_s": t0,
-            "route_edges": list(route.edge_ids),
+            "route_edges": list(route.edge_ids),  # those driven: up to a U-turn, if any
+            "u_turn_junction": self.turns_back_at or None,
             "route_length_m": line.length,
             "ego_vehicle": vtype.summary(cfg.vehicle),
             "reference_max_curvature_1pm": curvature,
@@ -235,17 +238,20 @@ class ControlledVehicle:
         self.passed = SignalPasses()
         self.sensing = make_perception(cfg, perception_seed, line, layout)  # None: truth
 
-    def _check_route_ahead(self, where: str, cfg: SimConfig) -> None:
+    def _check_route_ahead(self, where: str, cfg: SimConfig, last_edge: str) -> None:
         """Refuse a route too short to drive on: at least _MIN_ROUTE_AHEAD and the
-        tracker's speed preview (eq 31) at the departure speed must lie ahead."""
-        ahead = self.bridge.route_ahead()
+        tracker's speed preview (eq 31) at the departure speed must lie ahead, to the end
+        of ``last_edge`` (the route's last, or the one before a U-turn)."""
+        ahead = self.bridge.route_ahead(last_edge)
         speed = self.bridge.ego_pose().speed
         preview = PreviewPi(cfg.vehicle, cfg.longitudinal, cfg.timing.controller_dt)
         need = max(_MIN_ROUTE_AHEAD, preview.preview_distance(speed))
         if ahead < need:
+            end = f"a U-turn at junction '{self.turns_back_at}'" if self.turns_back_at else (
+                "the end of its route")  # fmt: skip
             raise SimulationError(
-                f"{where}: ego '{self.vid}' departs {ahead:.1f} m before the end "
-                f"of its route; at least {need:.1f} m of route ahead are needed"
+                f"{where}: ego '{self.vid}' departs {ahead:.1f} m before {end}; "
+                f"at least {need:.1f} m of route ahead are needed"
             )
 
     @property
@@ -299,7 +305,7 @@ class ControlledVehicle:
         if failed is not None:
             return failed
         if s + self._front >= route.line.length - _ROUTE_END_MARGIN:
-            return "route completed"
+            return U_TURN_ENDING if self.turns_back_at else "route completed"
         return None
 
     def _why_gone(self, step: StepView) -> str:
@@ -402,6 +408,20 @@ def merge_measured(into: dict, measured: dict) -> None:
     into.update(measured)
     if into.get("lane_changes") is None:  # planners without a change flag: the lane index's
         into["lane_changes"] = measured["lane_index_changes"]
+
+
+def before_u_turn(net, edges: tuple[str, ...]) -> tuple[tuple[str, ...], str]:
+    """(the route's edges up to its first U-turn, the junction it turns back at; "" when
+    it does not). A U-turn is an edge followed by one back between the same two
+    junctions (SUMO's turnaround): a reference line cannot follow a turn on the spot, so
+    the stack drives to it and gives the vehicle back to SUMO there (on a generated
+    random network such a route stood 14 m before its turn for good)."""
+    for k in range(1, len(edges)):
+        a, b = net.getEdge(edges[k - 1]), net.getEdge(edges[k])
+        here, came_from = a.getToNode().getID(), a.getFromNode().getID()
+        if b.getFromNode().getID() == here and b.getToNode().getID() == came_from:
+            return edges[:k], here
+    return edges, ""
 
 
 def _own_speed(cfg: SimConfig, own: tuple[float, float]) -> SimConfig:

@@ -4,6 +4,7 @@ vehicles a simulator reports are placed on the ego's road (Frenet s, d and lane)
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -110,8 +111,10 @@ def place_on_road(
 
     A vehicle on one of the corridor's lanes gets s near that lane's own mapping and d
     from its position; one on a lane feeding the corridor (an on-ramp) is placed where it
-    will enter; any other vehicle is on another road (lane -1; s, d by plain projection,
-    for contacts and logs).
+    will enter; one inside a junction on another road's internal lane whose centre is on
+    the ego's road there (waiting to turn, crossing, stopped in the box) is in the lane it
+    stands in, with its speed along the line (``_in_the_way``); any other vehicle is on
+    another road (lane -1; s, d by plain projection, for contacts and logs).
     """
     if not det.ids:
         return Neighbours.empty()
@@ -125,9 +128,11 @@ def place_on_road(
             det.ids, x, y, det.yaw, det.speed, det.accel, det.length, det.width, s, d, lane
         )
     s, d = np.empty_like(x), np.empty_like(x)
+    speed = det.speed
     off = ~on
-    if off.any():  # other roads: for contacts and logs only (the rest is set below)
+    if off.any():  # other roads: for contacts and logs (the rest is set below)
         s[off], d[off] = line.to_frenet(x[off], y[off])
+        speed = _in_the_way(det, line, layout, np.flatnonzero(off), s, d, lane)
     mine = on & ~feeder
     if mine.any():
         s_w, d_w = line.to_frenet_window(
@@ -139,9 +144,32 @@ def place_on_road(
         s[feeder] = s_est[feeder]
         # d of the lane it joins where that lane begins (it need not exist at s yet)
         d[feeder] = layout.centre(layout.next_present(s_est[feeder], lane[feeder]), lane[feeder])
-    return Neighbours(
-        det.ids, x, y, det.yaw, det.speed, det.accel, det.length, det.width, s, d, lane
-    )
+    return Neighbours(det.ids, x, y, det.yaw, speed, det.accel, det.length, det.width, s, d, lane)
+
+
+def _in_the_way(det: Detections, line: ReferenceLine, layout: LaneLayout, off: np.ndarray,
+                s: np.ndarray, d: np.ndarray, lane: np.ndarray) -> np.ndarray:  # fmt: skip
+    """Vehicles ``off`` the corridor that stand in the ego's road inside a junction: their
+    SUMO lane is internal (``:``) and their centre within the road's edges there. Their
+    ``lane`` becomes the one they stand in (in place), and the speeds returned hold their
+    component along the line, >= 0 (a car crossing the ego's path is an obstacle that
+    does not move out of it along s; one turning across from the other side, none that
+    comes on). Without this a driven car ran at 9.5 m/s into a car stopped in a grid
+    junction, seen only as on another road. The other vehicles' speeds are unchanged."""
+    speed = det.speed
+    for i in off.tolist():
+        si, di = float(s[i]), float(d[i])
+        if (
+            det.lane_ids[i].startswith(":")
+            and 0.0 < si < line.length
+            and layout.off_road_at(si, di) == 0.0
+        ):
+            lane[i] = layout.nearest_lane_at(si, di)
+            if speed is det.speed:
+                speed = det.speed.copy()
+            along = math.cos(float(det.yaw[i]) - float(line.heading(si)))
+            speed[i] = max(float(det.speed[i]) * along, 0.0)
+    return speed
 
 
 def _lane_held(layout: LaneLayout, s: np.ndarray, d: np.ndarray, own: np.ndarray) -> np.ndarray:

@@ -20,7 +20,10 @@ from sumo_apf import __version__
 from sumo_apf.outcome import FAILURE_ENDINGS
 from sumo_apf.sumo.session import sumo_version
 
-COMPLETE_ENDINGS = ("route completed", "end time reached")  # a one-ego run's
+# the stack drove its route up to a U-turn (which its reference line cannot follow) and
+# gave the vehicle back to SUMO there
+U_TURN_ENDING = "route turns back here: given back to SUMO"
+COMPLETE_ENDINGS = ("route completed", "end time reached", U_TURN_ENDING)  # a one-ego run's
 # how a run of several controlled vehicles ends normally
 RUN_ENDINGS = ("end time reached", "simulation ended", "all named vehicles finished")
 

@@ -92,6 +92,39 @@ def test_a_car_on_a_lane_the_layout_does_not_have_yet_keeps_its_own_lane():
     assert placed.s == pytest.approx([99.5, 110.0])
 
 
+def test_a_car_standing_in_the_junction_on_another_roads_lane_is_in_the_egos_lane():
+    """Two lanes (centres 0 and 3.2 m). Inside a junction, on internal lanes of other
+    roads: "a" crosses the ego's road at 10 m/s (yaw 90 deg), "b" turns across from the
+    other side (yaw 180 deg), "c" waits in the box beside the road (its centre off it).
+    "d" is on another road's normal lane over the ego's lane (a bridge): another road.
+    "a" and "b" are obstacles in the lane they stand in that do not move on along s;
+    "c" and "d" stay on another road, their speeds as reported."""
+    from sumo_apf.geometry.lanes import LaneLayout, LaneSection
+    from sumo_apf.geometry.refline import ReferenceLine
+    from sumo_apf.perception import Detections, place_on_road
+
+    line = ReferenceLine(np.array([[0.0, 0.0], [400.0, 0.0]]))
+    layout = LaneLayout([LaneSection(0.0, (3.2, 3.2))])
+    corridor = Corridor([CorridorLane("main_0", 0, np.array([0.0, 400.0]),
+                                      np.array([0.0, 400.0]))])  # fmt: skip
+    x, y = np.array([120.0, 125.0, 130.0, 140.0]), np.array([0.3, 3.0, 6.5, 0.0])
+    yaw = np.array([0.5 * np.pi, np.pi, 0.5 * np.pi, 0.0])
+    speed = np.array([10.0, 6.0, 4.0, 15.0])
+    n = len(x)
+    z = np.zeros(n)
+    det = Detections(("a", "b", "c", "d"), x, y, yaw, speed, z, np.full(n, 4.6),
+                     np.full(n, 1.8), (":J1_3_0", ":J1_7_0", ":J1_5_0", "bridge_0"),
+                     z)  # fmt: skip
+    placed = place_on_road(det, line, layout, corridor, 100.0)
+    assert placed.lane.tolist() == [0, 1, -1, -1]
+    assert placed.s == pytest.approx(x) and placed.d == pytest.approx(y)
+    assert placed.speed[:2] == pytest.approx([0.0, 0.0], abs=1e-9)
+    assert placed.speed[2:].tolist() == [4.0, 15.0]
+    assert det.speed.tolist() == [10.0, 6.0, 4.0, 15.0]  # the detections are not changed
+    on = placed.on_corridor()
+    assert on.ids == ("a", "b")
+
+
 @pytest.mark.parametrize("seed", range(40))
 def test_locate_of_a_few_vehicles_is_identical_to_the_loop(seed):
     """Up to geometry.PLAIN_FLOAT_MAX take the plain-float loop: the same arrays."""

@@ -2,11 +2,11 @@
 (``qp.DaqpQp``, the equalities eliminated) reproduces clarabel's.
 
 ``tests/data/qps_<owner>.npz`` hold QPs recorded along the paper scenarios S1 and S3
-(and S5-2 with the standard method, for eq 34) by ``tools/record_qps.py`` (evenly spaced over the run; one sparsity pattern per file).
-Each is solved by a fresh solver with ``qp.default_settings`` and by one persistent
-solver with the owner's tuned settings, built from the data the run's solver was built
-with (clarabel equilibrates once, then keeps that scaling) and updated in place as in
-the run: the same status,
+(and S5-2 with the standard method, for eq 34) by ``tools/record_qps.py`` (evenly spaced
+over the run; one sparsity pattern per file). Each is solved by a fresh solver with
+``qp.default_settings`` and by one persistent solver with the owner's tuned settings,
+built from the data the run's solver was built with (clarabel equilibrates once, then
+keeps that scaling) and updated in place as in the run: the same status,
 the same optimal objective (relative 1e-6) and, for the lateral MPC, the same
 minimiser (1e-6). The speed QPs' end-of-horizon states are ill-conditioned in the
 solver's sense: clarabel's own defaults, updated in place, differ from a fresh solve

@@ -173,3 +173,17 @@ def test_a_lane_that_appears_ahead_is_found_where_it_begins():
     np.testing.assert_allclose(got, [200.0, 250.0, 50.0, 50.0])
     # a feeder joining lane 1 is placed at lane 1's centre where it begins, not lane 0's
     assert layout.centre(got[0], 1) == pytest.approx(3.5)
+
+
+def test_a_route_is_driven_up_to_its_first_u_turn():
+    """An edge followed by the one back between the same two junctions is a U-turn: the
+    stack drives up to it (and gives the vehicle back to SUMO there). A loop round a
+    block comes back to a junction without turning on the spot: it is driven whole."""
+    from sumo_apf.controlled import before_u_turn
+
+    net = read_net(ROADS / "grid_turns/grid_turns.net.xml")
+    back = ("left1A1", "A1B1", "B1A1", "A1A0", "A0left0")
+    assert before_u_turn(net, back) == (("left1A1", "A1B1"), "B1")
+    block = ("left1A1", "A1B1", "B1B0", "B0A0", "A0A1", "A1left1")
+    assert before_u_turn(net, block) == (block, "")
+    assert before_u_turn(net, ("left1A1",)) == (("left1A1",), "")

@@ -107,10 +107,11 @@ class SumoBridge:
         )  # fmt: skip
         self._context_domain = tc.CMD_GET_VEHICLE_VARIABLE
 
-    def route_ahead(self) -> float:
-        """[m] from the ego's front bumper to the end of its route, along it."""
+    def route_ahead(self, last: str | None = None) -> float:
+        """[m] from the ego's front bumper to the end of edge ``last`` (default: its
+        route's last), along its route."""
         veh = self.api.vehicle
-        last = veh.getRoute(self.ego_id)[-1]
+        last = last or veh.getRoute(self.ego_id)[-1]
         end = self.api.lane.getLength(f"{last}_0")
         return float(veh.getDrivingDistance(self.ego_id, last, end))
 
