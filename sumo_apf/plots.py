@@ -155,7 +155,7 @@ def _target_lane_tried(cfg, geo: RouteGeometry, s: float, lane: int, tid: str) -
     needs (its traffic checks are left out: a lane they skip would show the field anyway)."""
     layout = geo.layout
     reach = np.linspace(s, min(s + cfg.strategy.plan_length, geo.line.length), 20)
-    needed = layout.changes_needed(s, lane)
+    needed, _ = layout.next_change(s, lane)
     for side in cfg.strategy.passing_sides.split(","):
         step = 1 if side == "left" else -1
         k = lane + step

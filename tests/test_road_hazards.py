@@ -56,6 +56,34 @@ def test_two_changes_needed_put_the_wall_one_change_length_earlier():
     )
 
 
+def _accel_lane_then_exit() -> LaneLayout:
+    """An acceleration lane (lane 0) that ends at 200 m, two through lanes, then from
+    400 m a deceleration lane (lane 0 again) that the route leaves by at 600 m."""
+    return LaneLayout([
+        LaneSection(0.0, (3.5, 3.5, 3.5), route_ends=(200.0, 600.0, 600.0)),
+        LaneSection(200.0, (3.5, 3.5), offsets=(3.5, 7.0), first_lane=1,
+                    route_ends=(600.0, 600.0)),
+        LaneSection(400.0, (3.5, 3.5, 3.5), route_ends=(INF, 600.0, 600.0)),
+    ])  # fmt: skip
+
+
+def test_an_acceleration_lane_before_an_exit_on_its_side_ends_with_a_wall():
+    """From the acceleration lane the route needs one change left before 200 m and one
+    right before 600 m: net none, yet the lane ends. It gets its wall (a driven car that
+    had changed into such a lane drove to its end at 34 m/s with none, braked at 9 m/s^2
+    and spun), and a car in lane 1 is not drawn into it as 'closer to the exit'."""
+    params = RoadParams()
+    layout = _accel_lane_then_exit()
+    assert layout.route_hops(100.0, 0) == [1, -1] and layout.changes_needed(100.0, 0) == 0
+    assert layout.next_change(100.0, 0) == (1, 1)
+    assert layout.changes_left(100.0, 0) == 2 > layout.changes_left(100.0, 1) == 1
+    walls = lane_end_walls(LINE, layout, 100.0, 30.0, Neighbours.empty(), params, 150.0)
+    assert walls.ids == ("lane-end:0",)
+    assert walls.s[0] == pytest.approx(200.0 - params.lane_end_margin, abs=0.1)
+    # the deceleration lane itself serves the route: no wall there
+    assert layout.next_change(450.0, 0) == (0, 0)
+
+
 def test_red_is_a_stop_line_across_every_lane_and_green_is_not():
     policy = SignalPolicy(RoadParams())
     layout = _layout(INF)

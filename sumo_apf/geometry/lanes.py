@@ -207,12 +207,13 @@ class LaneLayout:
         end = self._ends[i, clamp(lane, 0, self.max_lanes - 1)]
         return np.where(present, end, np.asarray(s, float))
 
-    def changes_needed(self, s: float, lane: int) -> int:
-        """[-] signed lane changes the route still needs from ``lane`` at one s (+ to the
-        left; SUMO's bestLaneOffset): where the lane stops serving the route, the nearest
-        lane that goes on (it may have appeared since, like an exit's deceleration lane),
-        then the same from there."""
-        total = 0
+    def route_hops(self, s: float, lane: int) -> list[int]:
+        """[-] the signed lane changes the route needs from ``lane`` at one s, one per
+        lane end on the way (+ to the left): where the lane stops serving the route, to
+        the nearest lane that goes on (it may have appeared since, like an exit's
+        deceleration lane), then the same from there. Empty: the lane serves the route to
+        its end, or every lane ends where it does."""
+        hops = []
         for _ in range(_MAX_CHAINED_ENDS):
             end = self.route_end_at(s, lane)
             if not math.isfinite(end):
@@ -224,9 +225,30 @@ class LaneLayout:
             if not onward.size:
                 break  # every lane ends here: the route cannot be followed further
             nxt = int(onward[np.argmin(np.abs(onward - lane))])
-            total += nxt - lane
+            hops.append(nxt - lane)
             s, lane = before, nxt
-        return total
+        return hops
+
+    def changes_needed(self, s: float, lane: int) -> int:
+        """[-] signed lane changes the route still needs from ``lane`` at one s, net (+ to
+        the left; SUMO's bestLaneOffset): the sum of ``route_hops``."""
+        return sum(self.route_hops(s, lane))
+
+    def next_change(self, s: float, lane: int) -> tuple[int, int]:
+        """(the first change the route needs from ``lane`` at one s, signed; how many to
+        plan for before this lane's end: the net count where the route needs several the
+        same way, at least the first's). An acceleration lane that ends before an exit on
+        the same side needs one change left, then one right: net 0, yet it ends; (0, 0)
+        only where the lane serves the route or every lane ends with it."""
+        hops = self.route_hops(s, lane)
+        if not hops:
+            return 0, 0
+        return hops[0], max(abs(sum(hops)), abs(hops[0]))
+
+    def changes_left(self, s: float, lane: int) -> int:
+        """[-] how many lane changes the route still needs from ``lane`` at one s, either
+        way (the hops' sizes summed)."""
+        return sum(abs(h) for h in self.route_hops(s, lane))
 
     def right_edge(self, s: np.ndarray | float) -> np.ndarray:
         """[m] d of the road's right edge."""

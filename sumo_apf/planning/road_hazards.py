@@ -67,7 +67,7 @@ def lane_end_walls(
         end = layout.route_end_at(ego_s, lane)
         if not math.isfinite(end):
             continue
-        needed = abs(layout.changes_needed(ego_s, lane))
+        _, needed = layout.next_change(ego_s, lane)
         if needed == 0:  # every lane here ends: nothing better to change to
             continue
         wall = end - params.lane_end_margin - (needed - 1) * change_length(ego_speed, params)

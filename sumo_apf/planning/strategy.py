@@ -243,10 +243,11 @@ class ApfPlanner:
         worth it (their leader within D_t, if any, is faster than the TO)."""
         lanes, layout = [], self.road.layout
         reach = ego.s + self.cfg.strategy.plan_length
-        needed = layout.changes_needed(ego.s, self.lane)
+        needed, count = layout.next_change(ego.s, self.lane)  # the first change's side
         urgent = needed != 0 and float(layout.route_end(ego.s, self.lane)) - ego.s < (
-            abs(needed) * max(ego.speed, 5.0) * self.cfg.road.urgency_time
+            count * max(ego.speed, 5.0) * self.cfg.road.urgency_time
         )
+        left = layout.changes_left(ego.s, self.lane)
         for side in self.cfg.strategy.passing_sides.split(","):
             step = 1 if side == "left" else -1
             lane = self.lane + step
@@ -254,7 +255,7 @@ class ApfPlanner:
                 continue
             if (urgent or is_wall(to.id)) and step * needed <= 0:
                 continue  # the route needs the other side: never away from it
-            closer = abs(layout.changes_needed(ego.s, lane)) < abs(needed)
+            closer = layout.changes_left(ego.s, lane) < left
             if not closer and float(layout.route_end(ego.s, lane)) < reach + change_length(
                 ego.speed, self.cfg.road
             ):
