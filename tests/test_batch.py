@@ -231,7 +231,9 @@ def test_worker_killed_mid_run_is_failed_others_complete_and_rerun_redoes_it(tmp
 
 
 def test_ctrl_c_stops_the_batch_in_order_and_rerun_resumes(tmp_path):
-    study = tiny(tmp_path, 'seed = [1, 2, 3]\nplanner = ["apf"]\n', end=10.0)
+    # runs long enough (~2 s each here) that the second is still under way when the
+    # interrupt comes: at 10 s a fast machine finished it within the 0.3 s below
+    study = tiny(tmp_path, 'seed = [1, 2, 3]\nplanner = ["apf"]\n', end=90.0)
     runs = load_study(study).runs
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "sumo_apf.cli", "batch", str(study), "--out", str(out),

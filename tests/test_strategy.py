@@ -211,6 +211,25 @@ def test_a_forced_merge_waits_at_the_wall_for_a_gap_the_follower_can_keep(speed,
     assert (ref.mode == "change") == merges
 
 
+def test_the_middle_lane_of_two_changes_to_an_exit_is_taken_near_the_exit():
+    """Three lanes; the route leaves by lane 0 at 600 m, where the other two end. From
+    lane 2 at 500 m, 100 m before the exit (less than the plan length), the first of the
+    two changes goes to lane 1, present only up to where the route leaves it. It was
+    never tried there (not present along the whole plan): on a generated motorway at 1 s
+    steps the ego stood at its wall for good."""
+    from sumo_apf.planning.road_hazards import lane_end_walls
+
+    lay = LaneLayout([LaneSection(0.0, (4.0, 4.0, 4.0), route_ends=(np.inf, 600.0, 600.0)),
+                      LaneSection(600.0, (4.0,))])  # fmt: skip
+    p = planner(lay)
+    ego = ego_at(500.0, 8.0, 2, speed=15.0)
+    assert ego.s + p.cfg.strategy.plan_length > 600.0
+    cars = lane_end_walls(LINE, lay, ego.s, ego.speed, Neighbours.empty(), p.cfg.road, 150.0)
+    ref = p.plan(ego, cars)
+    assert ref.target_id == "lane-end:2" and ref.mode == "change"
+    assert ref.target_lane == 1
+
+
 def test_a_merge_across_at_a_standstill_does_not_wait_for_the_queue_behind_it():
     """A forced merge committed at walking pace into an empty lane (lane 0 ends at
     300 m); the ego stops with its centre across the line, and the cars that came up

@@ -51,6 +51,9 @@ from sumo_apf.profiling import PLAN_STAGES, StageClock
 from sumo_apf.reference import PlanInfo, ReferenceTrajectory
 
 _PREDICTION_STEP = 0.1  # [s] time step of the obstacle predictions
+# [m] a lane that stops serving the route is checked for presence up to this short of
+# that point (where the next section, without it, begins)
+_END_SLACK = 1.0
 
 
 @dataclass(frozen=True)
@@ -251,7 +254,10 @@ class ApfPlanner:
         for side in self.cfg.strategy.passing_sides.split(","):
             step = 1 if side == "left" else -1
             lane = self.lane + step
-            if not self.road.exists(lane, ego.s, reach):
+            # present along the manoeuvre, or up to where the route leaves it (the middle
+            # lane of two changes to an exit need not go on past the exit)
+            until = min(reach, float(layout.route_end(ego.s, lane)) - _END_SLACK)
+            if not self.road.exists(lane, ego.s, until):
                 continue
             if (urgent or is_wall(to.id)) and step * needed <= 0:
                 continue  # the route needs the other side: never away from it
@@ -262,7 +268,9 @@ class ApfPlanner:
                 continue  # a lane that ends before a change out of it could finish
             ahead = self.leader(ego, traffic, lane)
             if (
-                ahead is not None
+                not is_lane_end(to.id)  # a change away from a lane end is no choice:
+                # the target lane's own wall or queue ahead does not make it "not worth it"
+                and ahead is not None
                 and ahead.gap < self.cfg.strategy.target_horizon
                 and ahead.speed < to.speed + self.cfg.strategy.slower_margin
             ):
