@@ -158,16 +158,14 @@ def _in_the_way(det: Detections, line: ReferenceLine, layout: LaneLayout, off: n
     junction, seen only as on another road. The other vehicles' speeds are unchanged."""
     speed = det.speed
     for i in off.tolist():
+        if not det.lane_ids[i].startswith(":"):
+            continue
         si, di = float(s[i]), float(d[i])
-        if (
-            det.lane_ids[i].startswith(":")
-            and 0.0 < si < line.length
-            and layout.off_road_at(si, di) == 0.0
-        ):
+        if 0.0 < si < line.length and layout.off_road_at(si, di) == 0.0:
             lane[i] = layout.nearest_lane_at(si, di)
             if speed is det.speed:
                 speed = det.speed.copy()
-            along = math.cos(float(det.yaw[i]) - float(line.heading(si)))
+            along = math.cos(float(det.yaw[i]) - line.heading_at(si))
             speed[i] = max(float(det.speed[i]) * along, 0.0)
     return speed
 
