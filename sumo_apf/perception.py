@@ -15,6 +15,12 @@ from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
 
 _LOCATE_WINDOW = 15.0  # [m] around the lane-mapped s in which a neighbour is projected
+# [m/s] a feeder (on a lane that joins the ego's road) slower than this on its own
+# approach is waiting (its signal, its right of way, a gap): not in the ego's lane yet
+_FEEDER_WAITING_SPEED = 0.5
+# [m] past the end of the line, a car in the junction there whose centre lies within its
+# half length and this of the end point stands in the ego's way
+_END_REACH = 5.0
 
 
 @dataclass(frozen=True)
@@ -120,6 +126,13 @@ def place_on_road(
         return Neighbours.empty()
     x, y = det.x, det.y
     s_est, lane, feeder = corridor.locate(list(det.lane_ids), det.lane_pos, s_ego)
+    if feeder.any():
+        # placed where it will enter only once it moves or is in the junction: cars
+        # waiting at their stop lines on every approach, each placed in the lanes of the
+        # others, held each other up for good at a grid junction
+        waiting = feeder & (det.speed < _FEEDER_WAITING_SPEED)
+        waiting &= np.array([not lid.startswith(":") for lid in det.lane_ids])
+        lane[waiting], feeder[waiting] = -1, False
     on = lane >= 0
     if on.all() and not feeder.any():  # the common case, without the masks: the same floats
         s, d = line.to_frenet_window(x, y, s_est - _LOCATE_WINDOW, s_est + _LOCATE_WINDOW)
@@ -154,14 +167,23 @@ def _in_the_way(det: Detections, line: ReferenceLine, layout: LaneLayout, off: n
     ``lane`` becomes the one they stand in (in place), and the speeds returned hold their
     component along the line, >= 0 (a car crossing the ego's path is an obstacle that
     does not move out of it along s; one turning across from the other side, none that
-    comes on). Without this a driven car ran at 9.5 m/s into a car stopped in a grid
-    junction, seen only as on another road. The other vehicles' speeds are unchanged."""
+    comes on). Past the line's end (the route ends at the junction) only a car right at
+    the end counts, at s = the end. Without this a driven car ran at 9.5 m/s into a car
+    stopped in a grid junction, and one at 13 m/s into a car waiting to turn in the
+    junction where its route ended, each seen as on another road. The other vehicles'
+    speeds are unchanged."""
     speed = det.speed
+    end = None
     for i in off.tolist():
         if not det.lane_ids[i].startswith(":"):
             continue
         si, di = float(s[i]), float(d[i])
-        if 0.0 < si < line.length and layout.off_road_at(si, di) == 0.0:
+        if si >= line.length:  # past the end (s clamped): only right at the end
+            end = line.position(line.length) if end is None else end
+            reach = 0.5 * float(det.length[i]) + _END_REACH
+            if math.hypot(float(det.x[i]) - end[0], float(det.y[i]) - end[1]) > reach:
+                continue
+        if 0.0 < si <= line.length and layout.off_road_at(si, di) == 0.0:
             lane[i] = layout.nearest_lane_at(si, di)
             if speed is det.speed:
                 speed = det.speed.copy()

@@ -125,6 +125,57 @@ def test_a_car_standing_in_the_junction_on_another_roads_lane_is_in_the_egos_lan
     assert on.ids == ("a", "b")
 
 
+def test_a_feeder_waiting_on_its_approach_is_not_yet_in_the_egos_lane():
+    """A cross street feeds the ego's road at 200 m (its traffic turns in, lane 0). A car
+    on it moving towards the junction is placed where it will enter; one standing at its
+    stop line (its signal, its right of way) is another road's: placed at the entry it
+    blocked a driven car at its own stop line, which another driven car waited for in
+    turn (a grid junction held up for good)."""
+    from sumo_apf.geometry.lanes import LaneLayout, LaneSection
+    from sumo_apf.geometry.refline import ReferenceLine
+    from sumo_apf.perception import Detections, place_on_road
+
+    line = ReferenceLine(np.array([[0.0, 0.0], [400.0, 0.0]]))
+    layout = LaneLayout([LaneSection(0.0, (3.2, 3.2))])
+    corridor = Corridor([
+        CorridorLane("main_0", 0, np.array([0.0, 400.0]), np.array([0.0, 400.0])),
+        CorridorLane("cross_0", 0, np.array([0.0, 100.0]), np.array([200.0, 200.0]),
+                     feeder=True),
+    ])  # fmt: skip
+    x, y = np.array([198.0, 198.0]), np.array([-30.0, -20.0])
+    n = len(x)
+    z = np.zeros(n)
+    det = Detections(("moving", "waiting"), x, y, np.full(n, 0.5 * np.pi),
+                     np.array([8.0, 0.0]), z, np.full(n, 4.6), np.full(n, 1.8),
+                     ("cross_0", "cross_0"), np.array([70.0, 80.0]))  # fmt: skip
+    placed = place_on_road(det, line, layout, corridor, 150.0)
+    assert placed.lane.tolist() == [0, -1]
+    assert placed.s[0] == pytest.approx(200.0) and placed.d[0] == pytest.approx(0.0)
+    assert placed.on_corridor().ids == ("moving",)
+
+
+def test_a_car_in_the_junction_where_the_route_ends_is_in_the_way_only_right_there():
+    """The route ends at 400 m, at a junction. A car on an internal lane there, its centre
+    2 m past the end, stands in the ego's way (at s = the end); one 40 m on, in a
+    junction further ahead, does not."""
+    from sumo_apf.geometry.lanes import LaneLayout, LaneSection
+    from sumo_apf.geometry.refline import ReferenceLine
+    from sumo_apf.perception import Detections, place_on_road
+
+    line = ReferenceLine(np.array([[0.0, 0.0], [400.0, 0.0]]))
+    layout = LaneLayout([LaneSection(0.0, (3.2, 3.2))])
+    corridor = Corridor([CorridorLane("main_0", 0, np.array([0.0, 400.0]),
+                                      np.array([0.0, 400.0]))])  # fmt: skip
+    x, y = np.array([402.0, 440.0]), np.array([0.3, 0.0])
+    n = len(x)
+    z = np.zeros(n)
+    det = Detections(("near", "far"), x, y, z, z, z, np.full(n, 4.6), np.full(n, 1.8),
+                     (":J9_4_0", ":J10_1_0"), z)  # fmt: skip
+    placed = place_on_road(det, line, layout, corridor, 350.0)
+    assert placed.lane.tolist() == [0, -1]
+    assert placed.s[0] == pytest.approx(line.length)
+
+
 @pytest.mark.parametrize("seed", range(40))
 def test_locate_of_a_few_vehicles_is_identical_to_the_loop(seed):
     """Up to geometry.PLAIN_FLOAT_MAX take the plain-float loop: the same arrays."""
