@@ -230,6 +230,20 @@ def test_the_middle_lane_of_two_changes_to_an_exit_is_taken_near_the_exit():
     assert ref.target_lane == 1
 
 
+def test_a_red_light_beyond_a_car_the_ego_has_half_passed_still_stops_it():
+    """A car whose rear the ego's front has passed (gap < 0: cutting in, or in a
+    junction) is the nearest "leader"; a red light 30 m ahead in the ego's lane still
+    holds. Following that car alone, a driven car drove through red lights."""
+    p = planner(layout((4.0, 4.0)))
+    ego = ego_at(100.0, 0.0, 0, speed=10.0)
+    cars = traffic(("cutting_in", 103.0, 0.5, 0, 10.0), ("signal:J1:0:0", 130.0, 0.0, 0, 0.0))
+    assert p.leader(ego, cars, 0).id == "cutting_in" and p.leader(ego, cars, 0).gap < 0
+    ref = p.plan(ego, cars)
+    assert ref.sample(124.0)["speed"] < 0.5  # it stops before the line
+    alone = planner(layout((4.0, 4.0))).plan(ego, traffic(("cutting_in", 103.0, 0.5, 0, 10.0)))
+    assert alone.sample(124.0)["speed"] > 5.0  # (the car alone: followed, on past the line)
+
+
 def test_a_merge_across_at_a_standstill_does_not_wait_for_the_queue_behind_it():
     """A forced merge committed at walking pace into an empty lane (lane 0 ends at
     300 m); the ego stops with its centre across the line, and the cars that came up

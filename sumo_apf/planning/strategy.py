@@ -103,11 +103,16 @@ class ApfPlanner:
 
     # -- perception helpers -------------------------------------------------------------
 
-    def leader(self, ego: EgoObservation, traffic: Neighbours, lane: int) -> Leader | None:
-        """Nearest vehicle ahead whose centre is in ``lane``, within the leader range."""
+    def leader(
+        self, ego: EgoObservation, traffic: Neighbours, lane: int, among: np.ndarray | None = None
+    ) -> Leader | None:
+        """Nearest vehicle ahead whose centre is in ``lane``, within the leader range
+        (``among``: of these only, a mask)."""
         if not len(traffic):
             return None
         ahead = self._in_lane(traffic, lane) & (traffic.s > ego.s)
+        if among is not None:
+            ahead &= among
         if not np.any(ahead):
             return None
         gaps = np.where(ahead, self._gaps_ahead(ego, traffic), np.inf)
@@ -209,7 +214,7 @@ class ApfPlanner:
             if is_target and is_lane_end(leader.id):
                 speed = self._approach_speed(ego, traffic, leader, desired, lanes)
             else:
-                speed = self._follow_speed(ego, leader, desired)
+                speed = self._behind_the_wall(ego, traffic, leader, desired)
         mode = "follow" if is_target else "keep"
         info = PlanInfo(speed.status, fallback=not speed.ok)
         target = leader.id if is_target else ""
@@ -475,6 +480,26 @@ class ApfPlanner:
         gap = float(self._gaps_ahead(ego, traffic)[traffic.ids.index(wall)])
         stop = ego.speed**2 / (2.0 * self.cfg.speed.lc_max_decel)
         return gap - self.cfg.road.lane_end_wait_room >= stop
+
+    def _behind_the_wall(
+        self, ego: EgoObservation, traffic: Neighbours, leader: Leader | None, desired: float
+    ) -> SpeedPlan:
+        """``_follow_speed`` of the leader, and where the ego's front is already past the
+        leader's rear (gap < 0: a car cutting in, beside it, or in a junction) of the
+        nearest wall ahead in its lane too (a stop line, a lane end), whichever plan goes
+        less far over the horizon: such a leader hid the red light beyond it, and the ego
+        followed it through (generated grid and spider networks)."""
+        speed = self._follow_speed(ego, leader, desired)
+        if leader is None or leader.gap >= 0.0 or is_wall(leader.id):
+            return speed
+        walls = np.array([is_wall(v) for v in traffic.ids], dtype=bool)
+        wall = self.leader(ego, traffic, self.lane, among=walls)
+        if wall is None:
+            return speed
+        behind = self._follow_speed(ego, wall, desired)
+        if behind.ok and (not speed.ok or behind.s[-1] < speed.s[-1]):
+            return behind
+        return speed
 
     def _follow_speed(
         self, ego: EgoObservation, leader: Leader | None, desired: float | None = None
