@@ -41,7 +41,7 @@ from sumo_apf.recorder import ColumnLog
 from sumo_apf.run_summary import U_TURN_ENDING
 from sumo_apf.sensing import make_perception, perception_summary, planner_view
 from sumo_apf.sumo.bridge import SumoBridge, sized_like
-from sumo_apf.sumo.network import RouteGeometry, check_speed, route_geometry
+from sumo_apf.sumo.network import RouteGeometry, before_u_turn, check_speed, route_geometry
 
 TRAJECTORY_COLUMNS = {
     "t": float, "x": float, "y": float, "yaw": float, "speed": float, "vx": float,
@@ -408,20 +408,6 @@ def merge_measured(into: dict, measured: dict) -> None:
     into.update(measured)
     if into.get("lane_changes") is None:  # planners without a change flag: the lane index's
         into["lane_changes"] = measured["lane_index_changes"]
-
-
-def before_u_turn(net, edges: tuple[str, ...]) -> tuple[tuple[str, ...], str]:
-    """(the route's edges up to its first U-turn, the junction it turns back at; "" when
-    it does not). A U-turn is an edge followed by one back between the same two
-    junctions (SUMO's turnaround): a reference line cannot follow a turn on the spot, so
-    the stack drives to it and gives the vehicle back to SUMO there (on a generated
-    random network such a route stood 14 m before its turn for good)."""
-    for k in range(1, len(edges)):
-        a, b = net.getEdge(edges[k - 1]), net.getEdge(edges[k])
-        here, came_from = a.getToNode().getID(), a.getFromNode().getID()
-        if b.getFromNode().getID() == here and b.getToNode().getID() == came_from:
-            return edges[:k], here
-    return edges, ""
 
 
 def _own_speed(cfg: SimConfig, own: tuple[float, float]) -> SimConfig:

@@ -42,21 +42,20 @@ class FrenetTrack:
 
     def __init__(self, line: ReferenceLine, s_start_max: float) -> None:
         self.line = line
-        self._s: float | None = None
         self._first_window = (0.0, s_start_max)  # [m] the first route edge's stretch
-        self._memo: tuple[float, float, float, float] | None = None
+        self._memo: tuple[float, float, float, float] | None = None  # the last (x, y, s, d)
 
     def __call__(self, x: float, y: float) -> tuple[float, float]:
         memo = self._memo
-        if memo is not None and memo[0] == x and memo[1] == y:
-            return memo[2], memo[3]
-        if self._s is None or memo is None:
+        if memo is None:
             lo, hi = self._first_window
         else:
-            moved = math.hypot(x - memo[0], y - memo[1])
-            lo, hi = self._s - self.BEHIND, self._s + max(self.AHEAD, 2.0 * moved)
+            x0, y0, s0, d0 = memo
+            if x0 == x and y0 == y:
+                return s0, d0
+            moved = math.hypot(x - x0, y - y0)
+            lo, hi = s0 - self.BEHIND, s0 + max(self.AHEAD, 2.0 * moved)
         s, d = self.line.frenet_near(x, y, lo, hi)
-        self._s = s
         self._memo = (x, y, s, d)
         return s, d
 

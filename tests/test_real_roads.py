@@ -9,7 +9,7 @@ import sumo
 
 from sumo_apf.drivers import FrenetTrack
 from sumo_apf.geometry.smoothing import resample
-from sumo_apf.sumo.network import SMOOTHING_BOUND, read_net, route_geometry
+from sumo_apf.sumo.network import SMOOTHING_BOUND, before_u_turn, read_net, route_geometry
 
 ROADS = Path(__file__).parent / "data" / "roads"
 RAMP = Path(sumo.__file__).parent / "tools" / "game" / "ramp" / "ramp.net.xml"
@@ -179,8 +179,6 @@ def test_a_route_is_driven_up_to_its_first_u_turn():
     """An edge followed by the one back between the same two junctions is a U-turn: the
     stack drives up to it (and gives the vehicle back to SUMO there). A loop round a
     block comes back to a junction without turning on the spot: it is driven whole."""
-    from sumo_apf.controlled import before_u_turn
-
     net = read_net(ROADS / "grid_turns/grid_turns.net.xml")
     back = ("left1A1", "A1B1", "B1A1", "A1A0", "A0left0")
     assert before_u_turn(net, back) == (("left1A1", "A1B1"), "B1")

@@ -34,8 +34,8 @@ Path, each cycle:
    the planned path.
 4. Smoothing (``ReplannedSmoother``): the smoothing objective of ``gdm.smooth``, pinned
    at the ego's position and heading only, with its no-overshoot range, clearance and
-   road-edge bounds but no d'' = 0 at the ego and no pinned end (see the class). d(s) is C2 and
-   starts along the ego's heading; the cycle-to-cycle changes of a re-planned GDM path
+   road-edge bounds but no d'' = 0 at the ego and no pinned end (see the class). d(s) is
+   C2 and starts along the ego's heading; the cycle-to-cycle changes of a re-planned GDM path
    (Fig. 4c) stay, they are the method's. Beyond the path's end the reference holds
    its last offset.
 
@@ -198,8 +198,8 @@ class ReplannedSmoother:
         min  sum h (d_i - d_raw,i)^2  +  l^6 sum h (Delta^3 d_i / h^3)^2,   l = max(l_min, v tau)
 
     s.t. d = d0 and d' = start_slope at the ego; d = d_raw,end on the last three samples
-    (d' = d'' = 0 there); min(d_raw) <= d <= max(d_raw) (no overshoot, no swerve the wrong way;
-    near the ego widened by l |start_slope| on the side its heading points to); and for
+    (d' = d'' = 0 there); min(d_raw) <= d <= max(d_raw) (no overshoot, no swerve the wrong
+    way; near the ego widened by l |start_slope| on the side its heading points to); and for
     every obstacle the raw path passes, on the side it passes, the footprint gap
     lateral_clearance while they overlap in s; the footprint within the road's edges
     (``gdm.keep_on_road``). As in ``gdm.smooth``, except: no d'' = 0 at the ego (a path

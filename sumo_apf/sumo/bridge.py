@@ -107,13 +107,11 @@ class SumoBridge:
         )  # fmt: skip
         self._context_domain = tc.CMD_GET_VEHICLE_VARIABLE
 
-    def route_ahead(self, last: str | None = None) -> float:
-        """[m] from the ego's front bumper to the end of edge ``last`` (default: its
-        route's last), along its route."""
-        veh = self.api.vehicle
-        last = last or veh.getRoute(self.ego_id)[-1]
+    def route_ahead(self, last: str) -> float:
+        """[m] from the ego's front bumper to the end of its route's edge ``last``, along
+        its route."""
         end = self.api.lane.getLength(f"{last}_0")
-        return float(veh.getDrivingDistance(self.ego_id, last, end))
+        return float(self.api.vehicle.getDrivingDistance(self.ego_id, last, end))
 
     def subscribe(self) -> None:
         """Read the vehicles within the perception range of the ego every step."""

@@ -72,6 +72,20 @@ def check_speed(what: str, speed: float, limit: float, margin: float) -> None:
         )
 
 
+def before_u_turn(net, edges: tuple[str, ...]) -> tuple[tuple[str, ...], str]:
+    """(the route's edges up to its first U-turn, the junction it turns back at; "" when
+    it does not). A U-turn is an edge followed by one back between the same two
+    junctions (SUMO's turnaround): a reference line cannot follow a turn on the spot, so
+    the stack drives to it and gives the vehicle back to SUMO there (on a generated
+    random network such a route stood 14 m before its turn for good)."""
+    for k in range(1, len(edges)):
+        a, b = net.getEdge(edges[k - 1]), net.getEdge(edges[k])
+        here, came_from = a.getToNode().getID(), a.getFromNode().getID()
+        if b.getFromNode().getID() == here and b.getToNode().getID() == came_from:
+            return edges[:k], here
+    return edges, ""
+
+
 def read_net(path: Path) -> sumolib.net.Net:
     """The network of ``path``, read once per file version (read-only: do not modify).
 
