@@ -26,6 +26,13 @@ P = ApfParams()
 VEH = VehicleParams()
 TWO = LaneLayout([LaneSection(0.0, (4.0, 4.0))])
 V_S1 = 70.0 / 3.6  # [m/s] scenario 1
+VARYING = LaneLayout(
+    [
+        LaneSection(0.0, (3.5, 3.5)),
+        LaneSection(30.0, (3.75, 3.25, 3.5)),
+        LaneSection(70.0, (3.2, 3.6)),
+    ]
+)
 
 
 def obstacle(s, d=0.0, length=4.6, width=1.8):
@@ -109,14 +116,7 @@ def test_three_lanes_and_changing_widths():
     f, o, path = scenario(layout=three, ego_lane=1)
     assert_path_ok(path, f, o, V_S1)
     assert abs(path.d[-1] - 7.0) < 1e-6
-    varying = LaneLayout(
-        [
-            LaneSection(0.0, (3.5, 3.5)),
-            LaneSection(30.0, (3.75, 3.25, 3.5)),
-            LaneSection(70.0, (3.2, 3.6)),
-        ]
-    )
-    f, o, path = scenario(layout=varying)
+    f, o, path = scenario(layout=VARYING)
     assert_path_ok(path, f, o, V_S1)
     assert abs(path.d[-1] - 3.4) < 1e-6  # lane 1's centre beyond s = 70 m
 
@@ -318,3 +318,83 @@ def test_the_reused_smoothing_solver_holds_each_plans_p():
     P.data = 2.0 * h * (eye / ell**3 + jerk * ell**3)
     expected = scipy.sparse.triu(2.0 * h * (identity / ell**3 + D3tD3 * ell**3))
     assert abs(P - expected).max() == 0.0
+
+
+# ------------------------------------------------------------------ uniform stretches
+def _same_descent(a: Descent, b: Descent) -> bool:
+    return (
+        np.array_equal(a.s, b.s)
+        and np.array_equal(a.d, b.d)
+        and np.array_equal(np.signbit(a.d), np.signbit(b.d))
+        and np.array_equal(a.backward, b.backward)
+        and (a.steps, a.converged, a.trapped) == (b.steps, b.converged, b.trapped)
+    )
+
+
+@settings(max_examples=80, deadline=None)
+@given(
+    layout=st.sampled_from([TWO, VARYING]),
+    target=st.integers(0, 1),
+    speed=st.floats(0.0, 30.0),
+    obstacles=st.lists(
+        st.tuples(
+            st.floats(-20.0, 150.0), st.sampled_from([0.0, 1.75, 4.0, 5.5]), st.floats(-0.5, 0.5)
+        ),
+        max_size=3,
+    ),
+    d0=st.sampled_from([0.0, 1.75, 2.0, 4.0, 6.0, -0.4]),
+    standard=st.booleans(),
+)
+def test_the_uniform_stretches_are_the_plain_loops_floats(
+    layout, target, speed, obstacles, d0, standard
+):
+    """Where d stands still and the field is the same along s, ``descend`` appends the
+    repeated step in one go: the path, its flags and its step count are those of the
+    plain loop of eq 14, float for float (sign of zero included)."""
+    obs = tuple(obstacle(s, d + off) for s, d, off in obstacles)
+    if not obs and not standard:
+        obs = (obstacle(60.0),)
+    f = HazardField(P, layout, speed, target, obs)
+    kwargs = {"goal_s": 100.0, "footprint": (2.4, 0.9)} if standard else {}
+    fast = descend(f, 0.0, d0, **kwargs)
+    with pytest.MonkeyPatch.context() as m:
+        m.setattr(gdm, "_uniform_run", lambda *args: np.empty(0))
+        plain = descend(f, 0.0, d0, **kwargs)
+    assert _same_descent(fast, plain)
+
+
+def test_a_free_road_is_one_uniform_stretch(monkeypatch):
+    """From a lane centre with nothing in range the descent to a goal 100 m ahead is 200
+    steps of gamma, found with a handful of field evaluations (the field's aim point,
+    90 m, splits the stretch: the descent swaps its s-term for the goal's)."""
+    f = HazardField(P, TWO, V_S1, 0, (obstacle(70.0, d=4.0),))  # next lane: out of reach
+    calls = []
+    evaluate = HazardField.gradient_hessian_at
+    monkeypatch.setattr(HazardField, "gradient_hessian_at",
+                        lambda self, s, d: calls.append(s) or evaluate(self, s, d))  # fmt: skip
+    raw = descend(f, 0.0, 0.0, goal_s=100.0)
+    assert raw.converged and raw.steps == 200 and np.all(raw.d == 0.0)
+    np.testing.assert_allclose(np.diff(raw.s), P.step_length, rtol=1e-12)
+    assert len(calls) <= 5
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    s=st.floats(-30.0, 160.0),
+    d=st.sampled_from([0.0, 1.75, 3.5, 3.625, 5.5, 0.3, -0.2, 7.4]),
+    speed=st.floats(0.0, 30.0),
+    o_s=st.lists(st.floats(0.0, 120.0), min_size=0, max_size=3),
+    frac=st.floats(0.0, 1.0, exclude_max=True),
+)
+def test_uniform_until_bounds_a_stretch_of_the_same_field(s, d, speed, o_s, frac):
+    """Anywhere in [s, uniform_until(s, d)) the plain-float gradient at d is what it is at
+    s, and so is d2P/dd2 off the lane centres."""
+    obs = tuple(obstacle(x, d=0.0 if i % 2 else 3.5) for i, x in enumerate(o_s))
+    f = HazardField(P, VARYING, speed, 1, obs)
+    bound = f.uniform_until(s, d)
+    assert bound >= s
+    if bound > s:
+        later = s + frac * (min(bound, s + 500.0) - s)
+        here, there = f.gradient_hessian_at(s, d), f.gradient_hessian_at(later, d)
+        centre = any(d in sec.centres for sec in VARYING.sections)
+        assert there[:2] == here[:2] and (centre or there[2] == here[2])

@@ -60,6 +60,7 @@ from sumo_apf.errors import ConfigError
 from sumo_apf.geometry.lanes import LaneLayout
 
 ArrayLike = np.ndarray | float
+_UNIFORM_MARGIN = 1e-6  # [m] see HazardField.uniform_until
 
 
 @dataclass(frozen=True)
@@ -257,6 +258,50 @@ class HazardField:
             4.0 * c2 * c2, cutoff,
         )  # fmt: skip
 
+    def uniform_until(self, s: float, d: float) -> float:
+        """[m] the s up to which ``gradient_hessian_at(s', d)`` gives the same gradient
+        as at (s, d), for every s' in [s, bound); s itself where it may change at once.
+        d2P/dd2 is the same too, except at a lane centre (there A(s) still scales it).
+
+        At a fixed d the field changes along s only at a section boundary, where A(s)
+        leaves its regime (1 beyond S_t of every obstacle, 0 within S_d of one; at a lane
+        centre A(d) and its slope are 0 and A(s) drops out of the gradient), at P_A's aim
+        point, and where an obstacle's exponent reaches the cut-off of its repulsion.
+        Each bound is kept ``_UNIFORM_MARGIN`` short, far above the rounding of the
+        expressions it mirrors.
+        """
+        m = _UNIFORM_MARGIN
+        (obstacles, obstacle_s, half_offset, _, _, _, neg_c1, c2, _, _, _, _, _,
+         cutoff) = self._point_terms  # fmt: skip
+        starts, secs = self._sections
+        k = max(bisect.bisect_right(starts, s) - 1, 0)
+        bound = starts[k + 1] - m if k + 1 < len(starts) else math.inf
+        zones = []  # open intervals of s where the field changes
+        for o_s, o_d in obstacles:
+            reach = -cutoff - c2 * (d - o_d) ** 2 + 1e-12  # = c1 (s - o_s)^2 on the cut-off
+            if reach >= 0.0:
+                r = math.sqrt(reach / -neg_c1) + m
+                zones.append((o_s - r, o_s + r))
+        if obstacles:
+            aim = obstacle_s[0] + half_offset
+            zones.append((aim - m, aim + m))
+            if d not in secs[k].centres:
+                sd, st = self._ramp
+                dist = min(abs(s - o_s) for o_s in obstacle_s)
+                if dist <= sd - m:  # A(s) = 0 while some obstacle stays within S_d
+                    bound = min(bound, max(o_s + sd - m for o_s in obstacle_s
+                                           if abs(s - o_s) <= sd - m))  # fmt: skip
+                elif dist >= st + m:  # A(s) = 1 until one comes within S_t
+                    zones += [(o_s - st - m, o_s + st + m) for o_s in obstacle_s]
+                else:
+                    return s
+        for lo, hi in zones:
+            if lo < s < hi:
+                return s
+            if s <= lo:
+                bound = min(bound, lo)
+        return max(bound, s)
+
     def gradient_hessian_at(self, s: float, d: float) -> tuple[float, float, float]:
         """(dP_U/ds, dP_U/dd, d2P_U/dd2) at one point, in plain floats.
 
@@ -269,23 +314,6 @@ class HazardField:
         starts, secs = self._sections
         sec = secs[max(bisect.bisect_right(starts, s) - 1, 0)]
         lines, n = sec.lines, len(sec.widths)
-        # A(d) and the wall
-        dwall = hwall = 0.0
-        if d <= lines[0]:
-            a_d, da_d, dda_d = 1.0, 0.0, 0.0
-            dwall, hwall = -two_kw * (lines[0] - d), two_kw
-        elif d >= lines[-1]:
-            a_d, da_d, dda_d = 1.0, 0.0, 0.0
-            dwall, hwall = two_kw * (d - lines[-1]), two_kw
-        else:
-            i = min(bisect.bisect_right(lines, d) - 1, n - 1)
-            c, w = sec.centres[i], sec.widths[i]
-            inner = i + 1 < n if d >= c else i > 0  # its half towards an inner lane line
-            h = line_height if inner else 1.0
-            phase = 2.0 * math.pi * (d - c) / w
-            a_d = 0.5 * h * (1.0 - math.cos(phase))
-            da_d = h * math.pi / w * math.sin(phase)
-            dda_d = 2.0 * h * (math.pi / w) ** 2 * math.cos(phase)
         # A(s): the obstacle nearest in s (the first of equals, as min(key=abs))
         a_s, da_s = 1.0, 0.0
         ga_s = 0.0
@@ -303,6 +331,21 @@ class HazardField:
                 a_s, da_s = (dist - sd) / (st - sd), math.copysign(1.0, rel) / (st - sd)
             lon = s - obstacle_s[0] - half_offset
             ga_s = (lon > 0) - (lon < 0)
+        # A(d) and the wall; where A(s) = 0 (within S_d) A(d) is multiplied by zeros only
+        dwall = hwall = a_d = da_d = dda_d = 0.0
+        if d <= lines[0]:
+            a_d, dwall, hwall = 1.0, -two_kw * (lines[0] - d), two_kw
+        elif d >= lines[-1]:
+            a_d, dwall, hwall = 1.0, two_kw * (d - lines[-1]), two_kw
+        elif a_s != 0.0 or da_s != 0.0:
+            i = min(bisect.bisect_right(lines, d) - 1, n - 1)
+            c, w = sec.centres[i], sec.widths[i]
+            inner = i + 1 < n if d >= c else i > 0  # its half towards an inner lane line
+            h = line_height if inner else 1.0
+            phase = 2.0 * math.pi * (d - c) / w
+            a_d = 0.5 * h * (1.0 - math.cos(phase))
+            da_d = h * math.pi / w * math.sin(phase)
+            dda_d = 2.0 * h * (math.pi / w) ** 2 * math.cos(phase)
         # P_A
         lat = d - sec.centres[min(max(self.target_lane - sec.first_lane, 0), n - 1)]
         ga_d = (lat > 0) - (lat < 0)

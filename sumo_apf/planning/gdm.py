@@ -20,6 +20,9 @@
    obstacle, the minimum of P_A's s-term) and |d - D_target| <= settle_tolerance; else
    after max_steps. The standard method (``baseline``) runs the same loop towards a goal
    point ahead, with a trap box grown by the ego's size (``descend``'s parameters).
+   Where there is no lateral force and the field is the same along s (a lane centre
+   with nothing in reach: most of a path), the step repeats; those steps are appended at
+   once (``_uniform_run``), the same floats as the loop's.
 
 2. Smoothing (``smooth``). The raw polyline has a corner at every step and, in this
    field, crosses the lane line almost as a step where |s - s_o| ~ S_d (there A(s) has
@@ -184,6 +187,18 @@ def descend(
         dd = ds * fd / (fs + ds * max(hdd, 0.0))  # = gamma F_d / |F| where d2P/dd2 <= 0
         if (d_t - d) * (d_t - d - dd) < 0.0:  # would cross the target centre: land on it
             dd = d_t - d
+        if fd == 0.0 and math.copysign(1.0, d + dd) == math.copysign(1.0, d):
+            # no lateral force, d stays put: where the gradient is the same along s so is
+            # this step, the same floats again and again until something ahead changes
+            # (most of a path; d2P/dd2 does not enter a step without lateral force)
+            run = _uniform_run(field, s, d, ds, goal_s, boxes, p.max_steps - steps)
+            if run.size:
+                steps += run.size
+                out_s += run.tolist()
+                out_d += [d] * run.size
+                backward += [backward[-1]] * (run.size - 1)
+                s = out_s[-1]
+                continue
         s, d = s + ds, d + dd
         steps += 1
         out_s.append(s)
@@ -337,6 +352,31 @@ def plan_path(
 
 
 # ---------------------------------------------------------------------- internals
+def _uniform_run(field: HazardField, s: float, d: float, ds: float, goal_s: float | None,
+                 boxes: list, budget: int) -> np.ndarray:  # fmt: skip
+    """The next points s + ds, s + 2 ds, ... (each the previous plus ds, as the loop adds)
+    of a descent standing still in d at (s, d), as long as the field is the same along
+    s there (``HazardField.uniform_until``) and no stop test of ``descend`` can fire: the
+    goal, the aim point, a trap box this d is inside of. Empty if there is none."""
+    m = 1e-6
+    bound = field.uniform_until(s, d)
+    if goal_s is not None:
+        bound = min(bound, goal_s - m)
+    elif s >= field.aim_s - m:  # past the aim point it converges at the next point
+        return np.empty(0)  # if at all (and the field's aim zone bounds the run before)
+    for bs, bd, hl, hw in boxes:
+        if abs(d - bd) <= hw + m:
+            if bs - hl - m < s < bs + hl + m:
+                return np.empty(0)
+            if s <= bs - hl - m:
+                bound = min(bound, bs - hl - m)
+    n = min(int((bound - s) / ds) + 1, budget)
+    if n < 2:
+        return np.empty(0)
+    run = np.cumsum(np.concatenate(([s], np.full(n, ds))))[1:]  # sequential sums
+    return run[: np.searchsorted(run, bound)]
+
+
 def _next_section_start(field: HazardField, s: float) -> float:
     starts = [sec.s_start for sec in field.layout.sections if sec.s_start > s]
     return min(starts) if starts else math.inf
