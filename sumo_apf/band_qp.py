@@ -1,0 +1,157 @@
+"""Strictly convex QPs with a banded Hessian and simple bounds, by banded solves.
+
+    minimise  1/2 x'Hx + g'x   subject to   lo <= x <= hi,   x_i = held_i (i in ``held``)
+
+H symmetric positive definite with bandwidth w, given by its upper bands in LAPACK's
+storage: ``bands[w - k, j] = H[j - k, j]``. The path smoothing QPs are of this form
+(a diagonal plus the third-difference penalty, w = 3, ~130 variables, every variable
+bounded): clarabel's interior point takes ~13 iterations of a 400-row KKT system; this
+takes a few banded Cholesky solves (LAPACK's ``pbsv``), as many as bounds come active.
+
+The method is the dual active set of Goldfarb and Idnani, on bounds only: from the
+minimiser over the free variables (the held ones and those with lo = hi fixed), add the
+most violated bound, moving the point from where it is to where that bound holds; where a
+bound already in the set would turn its multiplier's sign on the way it is dropped
+first, and the point re-solved without it. Every point is the minimiser with its set of
+variables at their bounds, so the answer is that of the QP to the solves' rounding,
+with each multiplier's sign checked: a bound at lo has dP/dx_i >= 0, at hi <= 0.
+
+Statuses as ``qp.QpResult`` names them: "Solved"; "PrimalInfeasible" (lo > hi, or a held
+value outside its bounds); "NonFinite"; "NumericalError" (a solve found H not positive
+definite); "MaxIterations". Nothing raises; callers read ``ok`` and fall back.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from scipy.linalg.lapack import dpbsv
+
+from sumo_apf.qp import QpResult
+
+_FEASIBLE = 1e-9  # [units of x] a bound this little violated holds (the solves' rounding)
+_SIGN = 1e-11  # [-] a multiplier below -_SIGN * |H| * max(1, |x|) has the wrong sign
+
+
+def solve_banded_qp(
+    bands: np.ndarray,
+    g: np.ndarray,
+    lo: np.ndarray,
+    hi: np.ndarray,
+    held: np.ndarray,
+    held_values: np.ndarray,
+    max_iter: int | None = None,
+) -> QpResult:
+    """The QP of the module. ``held``: bool mask of the variables held at
+    ``held_values`` (one value per True entry); ``max_iter``: banded solves at most
+    (default 3 n)."""
+    t0 = time.perf_counter()
+    n = g.size
+    w = bands.shape[0] - 1
+    max_iter = 3 * n if max_iter is None else int(max_iter)
+    x = np.zeros(n)
+    x[held] = held_values
+    finite = all(np.isfinite(a).all() for a in (bands, g, held_values))
+    if not finite or np.isnan(lo).any() or np.isnan(hi).any():  # (infinite bounds: none)
+        return _result(np.full(n, np.nan), "NonFinite", t0, 0, None)
+    tied = (lo == hi) & ~held
+    x[tied] = lo[tied]
+    fixed = held | tied
+    outside = (x[held] < lo[held] - _FEASIBLE) | (x[held] > hi[held] + _FEASIBLE)
+    if np.any(lo > hi) or outside.any():
+        return _result(np.full(n, np.nan), "PrimalInfeasible", t0, 0, None)
+    system = _Banded(bands, g, w)
+    sign_tol = _SIGN * np.abs(bands).max()
+    at_lo, at_hi = np.zeros(n, bool), np.zeros(n, bool)
+    x, ok = system.minimise(x, ~fixed)
+    solves = 1
+    while ok and solves < max_iter:
+        free = ~(fixed | at_lo | at_hi)
+        below, above = np.where(free, lo - x, 0.0), np.where(free, x - hi, 0.0)
+        i_lo, i_hi = int(np.argmax(below)), int(np.argmax(above))
+        if max(below[i_lo], above[i_hi]) <= _FEASIBLE:
+            x[~held] = np.minimum(np.maximum(x[~held], lo[~held]), hi[~held])
+            return _result(x, "Solved", t0, solves, at_lo | at_hi)
+        to_lo = below[i_lo] >= above[i_hi]
+        i = i_lo if to_lo else i_hi
+        bound = lo[i] if to_lo else hi[i]
+        # move x_i to its bound; a bound in the set whose multiplier would change sign
+        # on the way is dropped at the crossing, and the step tried again without it
+        while ok and solves < max_iter:
+            target = x.copy()
+            target[i] = bound
+            without_i = free.copy()
+            without_i[i] = False
+            moved, ok = system.minimise(target, without_i)
+            solves += 1
+            in_set = at_lo | at_hi
+            if not ok or not in_set.any():
+                x = moved
+                break
+            tol = sign_tol * max(1.0, float(np.abs(moved).max()))
+            m_now = system.multipliers(x, at_lo, at_hi)
+            m_moved = system.multipliers(moved, at_lo, at_hi)
+            crossing = in_set & (m_moved < -tol)
+            if not crossing.any():
+                x = moved
+                break
+            with np.errstate(divide="ignore", invalid="ignore"):
+                share = np.where(crossing, m_now / (m_now - m_moved), np.inf)
+            j = int(np.argmin(share))
+            at_lo[j] = at_hi[j] = False
+            free[j] = True
+            x, ok = system.minimise(x, free)
+            solves += 1
+        if ok:
+            (at_lo if to_lo else at_hi)[i] = True
+            x[i] = bound
+    status = "NumericalError" if not ok else "MaxIterations"
+    return _result(np.full(n, np.nan), status, t0, solves, None)
+
+
+class _Banded:
+    """H (upper bands) and g, for minimisers over subsets of the variables."""
+
+    def __init__(self, bands: np.ndarray, g: np.ndarray, w: int) -> None:
+        self.bands, self.g, self.w = bands, g, w
+
+    def gradient(self, x: np.ndarray) -> np.ndarray:
+        """H x + g."""
+        b, w = self.bands, self.w
+        y = b[w] * x + self.g
+        for k in range(1, w + 1):
+            y[:-k] += b[w - k, k:] * x[k:]
+            y[k:] += b[w - k, k:] * x[:-k]
+        return y
+
+    def multipliers(self, x: np.ndarray, at_lo: np.ndarray, at_hi: np.ndarray) -> np.ndarray:
+        """Each bound's multiplier at x (>= 0 where its sign is right), inf off the set."""
+        r = self.gradient(x)
+        return np.where(at_lo, r, np.where(at_hi, -r, np.inf))
+
+    def minimise(self, x: np.ndarray, free: np.ndarray) -> tuple[np.ndarray, bool]:
+        """(x with its ``free`` entries the minimiser given the others, ok)."""
+        idx = np.flatnonzero(free)
+        out = np.where(free, 0.0, x)
+        if not idx.size:
+            return out, True
+        w, b = self.w, self.bands
+        rhs = -self.gradient(out)[idx]
+        # H restricted to idx is banded too (dropping variables only brings entries
+        # closer to the diagonal): entry (a - k, a) is H's at offset idx[a] - idx[a - k]
+        sub = np.zeros((w + 1, idx.size))
+        sub[w] = b[w, idx]
+        for k in range(1, min(w, idx.size - 1) + 1):
+            offset = idx[k:] - idx[:-k]
+            near = offset <= w
+            sub[w - k, k:][near] = b[w - offset[near], idx[k:][near]]
+        _, sol, info = dpbsv(sub, rhs, lower=0)
+        if info != 0:
+            return out, False
+        out[idx] = sol
+        return out, True
+
+
+def _result(x, status: str, t0: float, solves: int, active) -> QpResult:
+    return QpResult(x, status, time.perf_counter() - t0, solves, "band", active)
