@@ -305,3 +305,29 @@ def test_no_gap_yet_the_ego_drives_on_along_its_ending_lane_at_the_flows_speed()
     ref = p.plan(ego, lane_end_walls(LINE, lay, ego.s, ego.speed, column, p.cfg.road, 150.0))
     assert ref.mode == "follow" and ref.target_id == "lane-end:0"
     assert ref.sample(340.0)["speed"] > 11.5  # from 10 m/s
+
+
+@pytest.mark.parametrize("to_line", [16.9, 25.0])
+def test_a_change_that_would_stand_across_the_line_is_not_begun(to_line):
+    """Lane 1 ends at 321 m, a red light at the end of both lanes, a car ahead in lane 0
+    driving on. At 2.7 m/s 16.9 m before the line the change into lane 0 would be done
+    ~16 m on, past where the ego must stand d_0 behind the line: it waits in its lane
+    (it began before, and stood across the lane line, where SUMO's drivers in lane 0 do
+    not see it: they ran into it at 11 m/s, spider network). 25 m before the line the
+    change is done in time, and begun."""
+    from sumo_apf.planning.road_hazards import lane_end_walls
+
+    lay = LaneLayout([LaneSection(0.0, (3.2, 3.2), route_ends=(np.inf, 321.0))])
+    p = planner(lay)
+    ego = ego_at(303.2, 3.2, 1, speed=2.66)
+    line = ego.s + to_line
+    cars = traffic(("on", 313.2, 0.0, 0, 12.75), ("signal:B4:0:0", line, 0.0, 0, 0.0),
+                   ("signal:B4:0:1", line, 3.2, 1, 0.0))  # fmt: skip
+    ref = p.plan(ego, lane_end_walls(LINE, lay, ego.s, ego.speed, cars, p.cfg.road, 150.0))
+    if to_line < 20.0:
+        assert ref.mode != "change" and p.change is None
+        ahead = np.linspace(ego.s, line, 20)
+        assert np.allclose([ref.sample(s)["d"] for s in ahead], 3.2)  # in its lane
+        assert ref.sample(line - p.cfg.apf.standstill_distance)["speed"] < 0.1
+    else:
+        assert ref.mode == "change" and p.change.target_lane == 0

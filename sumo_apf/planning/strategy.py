@@ -54,6 +54,9 @@ _PREDICTION_STEP = 0.1  # [s] time step of the obstacle predictions
 # [m] a lane that stops serving the route is checked for presence up to this short of
 # that point (where the next section, without it, begins)
 _END_SLACK = 1.0
+# [m/s] slower than this a vehicle ahead in the target lane stands (as walls do): a change
+# must be done before it (``_done_before_a_stop``)
+_STANDING_SPEED = 0.5
 
 
 @dataclass(frozen=True)
@@ -196,6 +199,8 @@ class ApfPlanner:
                 with clock.section("path"):
                     path = self._lane_change_path(ego, traffic, leader, target_lane)
                 if path is None:
+                    continue
+                if not self._done_before_a_stop(ego, traffic, path, target_lane):
                     continue
                 with clock.section("speed"):
                     if is_wall(leader.id):
@@ -351,11 +356,7 @@ class ApfPlanner:
         )
         # The safety constraints hold while the change lasts (the paper's N_p = S_p / v):
         # up to where the path reaches the target centre, not along its settling tail.
-        target_d = self.road.centre(path.s, target_lane)
-        arrived = np.abs(path.d - target_d) < self.cfg.strategy.change_done_tolerance
-        arrived &= path.s > ego.s
-        end = int(np.argmax(arrived)) + 1 if arrived.any() else len(path.s)
-        end = max(end, 2)
+        end = max(self._arrival(ego, path, target_lane) + 1, 2)
         curvature = self._curvature_of(path)[:end]
         v_max = self.road.speed.desired(ego.s, target_lane, self.cfg.ego.desired_speed)
         v_target = None if start_speed is None else min(start_speed, v_max)
@@ -383,6 +384,28 @@ class ApfPlanner:
         ):
             return dataclasses.replace(speed, ok=False, status="FollowerGap")
         return speed
+
+    def _arrival(self, ego, path: GdmPath, target_lane: int) -> int:
+        """Index of the path's first point ahead at the target centre (within
+        ``strategy.change_done_tolerance``: the change is done there); its last if none."""
+        target_d = self.road.centre(path.s, target_lane)
+        arrived = np.abs(path.d - target_d) < self.cfg.strategy.change_done_tolerance
+        arrived &= path.s > ego.s
+        return int(np.argmax(arrived)) if arrived.any() else len(path.s) - 1
+
+    def _done_before_a_stop(self, ego, traffic: Neighbours, path: GdmPath, lane: int) -> bool:
+        """Whether the change is done (``_arrival``) with the ego's front d_0 short of the
+        first standing vehicle, stop line or lane end ahead in the target lane. One that is
+        not leaves the ego standing across the lane line, and SUMO's drivers in the lane
+        it stands into do not see it (they see it in one lane): driven cars waiting across
+        a line at a red light and at a lane end were run into at 11 and 13 m/s (a generated
+        spider network, 30 % driven)."""
+        sel = (traffic.lane == lane) & (traffic.s > ego.s) & (traffic.speed < _STANDING_SPEED)
+        if not sel.any():
+            return True
+        rear = float(np.min(traffic.s[sel] - 0.5 * traffic.length[sel]))
+        front = float(path.s[self._arrival(ego, path, lane)]) + 0.5 * self.cfg.vehicle.length
+        return front + self.cfg.apf.standstill_distance <= rear
 
     def _curvature_of(self, path: GdmPath) -> np.ndarray:
         """[1/m] the path's curvature in the plane: the same in every cycle of a committed
