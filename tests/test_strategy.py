@@ -331,3 +331,32 @@ def test_a_change_that_would_stand_across_the_line_is_not_begun(to_line):
         assert ref.sample(line - p.cfg.apf.standstill_distance)["speed"] < 0.1
     else:
         assert ref.mode == "change" and p.change.target_lane == 0
+
+
+def test_a_change_that_keeps_the_ego_standing_is_given_up():
+    """A committed change whose speed plan creeps below the controller's stop speed (which
+    then holds the car) while the ego stands in its lane: given up after 2 s, the ego
+    follows in its lane. (Its path bent around a tight turn capped the plan at ~0.1 m/s:
+    a driven car stood a minute in a grid junction's exit, and SUMO's cars ran into it
+    four times; here the committed path's curvature is set so.)"""
+    p = planner(layout((4.0, 4.0)))
+    cars = traffic(("to", 140.0, 0.0, 0, 0.0))
+    p.plan(ego_at(100.0, 0.0, 0, speed=5.0), cars)
+    assert p.change is not None
+    bent = np.full(p.change.path.s.shape, 500.0)
+    bent.flags.writeable = False
+    first = p.change.path
+    p._path_curvature = (first, bent)
+    modes = []
+    for k in range(60):
+        ego = EgoObservation(0.05 * k, 100.0, 0.0, 0.0, 0.0, 0.0, 100.0, 0.0, 0)
+        ref = p.plan(ego, cars)
+        modes.append(ref.mode)
+        if ref.mode == "change":
+            assert ref.sample(101.0)["speed"] < p.cfg.longitudinal.stop_speed
+    given_up = modes.index("follow")
+    assert 0.05 * given_up == pytest.approx(2.0, abs=0.051)
+    # then tried again after strategy.retry_interval, on a new path
+    retry = round(p.cfg.strategy.retry_interval / 0.05)
+    assert set(modes[given_up : given_up + retry]) == {"follow"}
+    assert p.change is None or p.change.path is not first

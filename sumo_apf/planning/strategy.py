@@ -57,6 +57,7 @@ _END_SLACK = 1.0
 # [m/s] slower than this a vehicle ahead in the target lane stands (as walls do): a change
 # must be done before it (``_done_before_a_stop``)
 _STANDING_SPEED = 0.5
+_STAND_TIME = 2.0  # [s] a committed change that keeps the ego standing this long is given up
 
 
 @dataclass(frozen=True)
@@ -103,6 +104,7 @@ class ApfPlanner:
         self.clock = StageClock(*PLAN_STAGES)  # [s] wall time of its path and speed parts
         self.predicted: PredictedTraffic | None = None  # this cycle's; None: "none"
         self._path_curvature: tuple[GdmPath, np.ndarray] | None = None  # (_curvature_of)
+        self._standing_since: float | None = None  # [s] a committed change stands (_stands)
 
     # -- perception helpers -------------------------------------------------------------
 
@@ -212,6 +214,7 @@ class ApfPlanner:
                         path, self.lane, target_lane, leader.id, let_pass, ego.speed
                     )
                     self.settling = None
+                    self._standing_since = None
                     info = PlanInfo(speed.status)
                     return self._reference(ego, path, target_lane, speed, "change", leader.id, info)
             self.failed_try = (leader.id, ego.t)
@@ -453,6 +456,13 @@ class ApfPlanner:
             # stay behind (LC2013 aborts so too); the cycle may pick another gap.
             self.change = None
             return None
+        around_a_car = ego.lane == change.from_lane and not is_wall(change.target_id)
+        if around_a_car and self._stands(ego, speed):
+            # A change around a car that keeps the ego standing in its lane is given up
+            # too (a merge waits for its gap: it is tried again every cycle anyway)
+            self.change = None
+            self.failed_try = (change.target_id, ego.t)
+            return None
         if not speed.ok:
             # The gap closed once the ego crossed: keep the path, follow whoever is nearest
             # ahead.
@@ -469,6 +479,21 @@ class ApfPlanner:
         return self._reference(
             ego, change.path, change.target_lane, speed, "change", change.target_id, info
         )
+
+    def _stands(self, ego: EgoObservation, speed: SpeedPlan) -> bool:
+        """Whether the committed change has kept the ego standing for ``_STAND_TIME``: the
+        ego and the plan's first second below the controller's stop speed (which holds a
+        standstill there). A plan creeping at 0.1 m/s, its speed capped by a path bent
+        around a tight turn, held a driven car in a grid junction's exit for a minute,
+        where four of SUMO's cars ran into it."""
+        stop = self.cfg.longitudinal.stop_speed
+        soon = speed.t <= 1.0
+        if ego.speed >= stop or not speed.ok or np.max(speed.v[soon]) >= stop:
+            self._standing_since = None
+            return False
+        if self._standing_since is None:
+            self._standing_since = ego.t
+        return ego.t - self._standing_since >= _STAND_TIME - 1e-9
 
     def _approach_speed(
         self, ego, traffic: Neighbours, wall: Leader, desired: float, lanes: list[int]
