@@ -1,6 +1,7 @@
 """The lane-change strategy of Fig. 5 on a straight road, without SUMO."""
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -360,3 +361,24 @@ def test_a_change_that_keeps_the_ego_standing_is_given_up():
     retry = round(p.cfg.strategy.retry_interval / 0.05)
     assert set(modes[given_up : given_up + retry]) == {"follow"}
     assert p.change is None or p.change.path is not first
+
+
+@pytest.mark.parametrize("radius", [8.0, 15.0])
+def test_no_change_on_a_path_tighter_than_the_car_can_turn(radius):
+    """A standing car 6 m into a 90 deg left turn, the ego 8 m before it at 4 m/s: the
+    change into the inner lane bends its path to 0.24 1/m in an 8 m turn, past the car's
+    tightest turn, tan(max_steer) / wheelbase = 0.19 1/m (it was begun, planned at 1 m/s);
+    it waits behind the car. In a 15 m turn the path stays within it: begun."""
+    a = np.linspace(0.0, np.pi / 2, 60)
+    turn = np.c_[radius * np.sin(a), radius * (1.0 - np.cos(a))]
+    before = np.c_[np.linspace(-60.0, -1.0, 60), np.zeros(60)]
+    after = np.c_[np.full(60, radius), radius + np.linspace(1.0, 60.0, 60)]
+    line = ReferenceLine(np.r_[before, turn, after])
+    p = ApfPlanner(default_config(), line, layout((3.2, 3.2)))
+    ref = p.plan(ego_at(52.0, 0.0, 0, speed=4.0), traffic(("to", 66.0, 0.0, 0, 0.0)))
+    tightest = math.tan(p.cfg.vehicle.max_steer) / p.cfg.vehicle.wheelbase
+    if radius < 10.0:
+        assert ref.mode == "follow" and p.change is None
+    else:
+        assert ref.mode == "change"
+        assert np.max(np.abs(p._curvature_of(p.change.path))) <= tightest

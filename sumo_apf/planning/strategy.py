@@ -304,7 +304,14 @@ class ApfPlanner:
         # a lane end: the change is complete where the wall stands (the route leaves the lane)
         settle_by = obstacle.s - 0.5 * obstacle.length if is_lane_end(leader.id) else math.inf
         path = plan_path(field, ego.s, ego.d, self.cfg.vehicle, slope, bend, settle_by)
-        return path if path.ok else None
+        if not path.ok:
+            return None
+        # A path bent tighter than the car can turn is no path: planned through a
+        # junction's tight turn, where d nears the line's radius of curvature, one swung
+        # across three lanes in the plane; its speed cap (0.1 m/s) held the car standing
+        veh = self.cfg.vehicle
+        tightest = math.tan(veh.max_steer) / veh.wheelbase
+        return path if np.max(np.abs(self._curvature_of(path))) <= tightest else None
 
     def _to_position(self, ego, traffic, leader: Leader) -> tuple[float, float, float]:
         """(s [m], d [m], v [m/s]) of the TO for the GDM: now (the paper's, "none"), or
