@@ -1,7 +1,6 @@
 """The lane-change strategy of Fig. 5 on a straight road, without SUMO."""
 
 import dataclasses
-import math
 
 import numpy as np
 import pytest
@@ -10,6 +9,7 @@ from sumo_apf.config import default_config, with_overrides
 from sumo_apf.geometry.lanes import LaneLayout, LaneSection
 from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import EgoObservation, Neighbours
+from sumo_apf.planning.gdm import GdmPath
 from sumo_apf.planning.strategy import ApfPlanner
 
 V = 70 / 3.6
@@ -363,22 +363,35 @@ def test_a_change_that_keeps_the_ego_standing_is_given_up():
     assert p.change is None or p.change.path is not first
 
 
-@pytest.mark.parametrize("radius", [8.0, 15.0])
-def test_no_change_on_a_path_tighter_than_the_car_can_turn(radius):
-    """A standing car 6 m into a 90 deg left turn, the ego 8 m before it at 4 m/s: the
-    change into the inner lane bends its path to 0.24 1/m in an 8 m turn, past the car's
-    tightest turn, tan(max_steer) / wheelbase = 0.19 1/m (it was begun, planned at 1 m/s);
-    it waits behind the car. In a 15 m turn the path stays within it: begun."""
-    a = np.linspace(0.0, np.pi / 2, 60)
-    turn = np.c_[radius * np.sin(a), radius * (1.0 - np.cos(a))]
-    before = np.c_[np.linspace(-60.0, -1.0, 60), np.zeros(60)]
-    after = np.c_[np.full(60, radius), radius + np.linspace(1.0, 60.0, 60)]
-    line = ReferenceLine(np.r_[before, turn, after])
-    p = ApfPlanner(default_config(), line, layout((3.2, 3.2)))
-    ref = p.plan(ego_at(52.0, 0.0, 0, speed=4.0), traffic(("to", 66.0, 0.0, 0, 0.0)))
-    tightest = math.tan(p.cfg.vehicle.max_steer) / p.cfg.vehicle.wheelbase
-    if radius < 10.0:
-        assert ref.mode == "follow" and p.change is None
-    else:
-        assert ref.mode == "change"
-        assert np.max(np.abs(p._curvature_of(p.change.path))) <= tightest
+def _shaped_path(s0: float, d_of_offset) -> GdmPath:
+    s = s0 + np.arange(0.0, 60.0, 1.0)
+    d = d_of_offset(s - s0)
+    return GdmPath(s, d, True, 0, True, s, d)
+
+
+def _sharp(x):  # 4 m across within 5 m: ~1 1/m, far past the car's tightest turn
+    return 4.0 / (1.0 + np.exp(-2.0 * (x - 2.5)))
+
+
+def _gentle(x):  # the same move over ~40 m: ~0.02 1/m
+    return 4.0 / (1.0 + np.exp(-0.25 * (x - 20.0)))
+
+
+def _gentle_then_bent(x):  # then a tail that bends hard past the arrival (a tight turn)
+    return _gentle(x) + np.where(x > 48.0, 0.5 * (x - 48.0) ** 2, 0.0)
+
+
+@pytest.mark.parametrize(
+    "shape, begun", [(_sharp, False), (_gentle, True), (_gentle_then_bent, True)]
+)
+def test_no_change_on_a_path_tighter_than_the_car_can_turn(monkeypatch, shape, begun):
+    """A change path bent tighter than tan(max_steer) / wheelbase anywhere up to its
+    arrival at the target centre is no path (one that moved 3.4 m across within 5 m in a
+    junction's exit capped its speed at 0.1 m/s and held the car standing); the settling
+    tail beyond is not held against it (it may follow the lane into a tight turn)."""
+    from sumo_apf.planning import strategy
+
+    p = planner(layout((4.0, 4.0)))
+    monkeypatch.setattr(strategy, "plan_path", lambda *a, **k: _shaped_path(a[1], shape))
+    ref = p.plan(ego_at(100.0, 0.0, 0, speed=5.0), traffic(("to", 140.0, 0.0, 0, 0.0)))
+    assert (ref.mode == "change") == begun

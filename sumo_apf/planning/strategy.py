@@ -306,12 +306,14 @@ class ApfPlanner:
         path = plan_path(field, ego.s, ego.d, self.cfg.vehicle, slope, bend, settle_by)
         if not path.ok:
             return None
-        # A path bent tighter than the car can turn is no path: planned through a
-        # junction's tight turn, where d nears the line's radius of curvature, one swung
-        # across three lanes in the plane; its speed cap (0.1 m/s) held the car standing
+        # A change bent tighter than the car can turn is no path: one planned in a
+        # junction's exit moved 3.4 m across within 5 m, and its speed cap (0.1 m/s)
+        # held the car standing. The change only (what the speed QP plans on): the
+        # settling tail may follow the target lane into a tight junction turn.
         veh = self.cfg.vehicle
         tightest = math.tan(veh.max_steer) / veh.wheelbase
-        return path if np.max(np.abs(self._curvature_of(path))) <= tightest else None
+        change = self._curvature_of(path)[: self._arrival(ego, path, target_lane) + 1]
+        return path if np.max(np.abs(change)) <= tightest else None
 
     def _to_position(self, ego, traffic, leader: Leader) -> tuple[float, float, float]:
         """(s [m], d [m], v [m/s]) of the TO for the GDM: now (the paper's, "none"), or
