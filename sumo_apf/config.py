@@ -255,7 +255,8 @@ class BaselineParams:
 class QpParams:
     """Which solver takes the small dense QPs (lateral MPC, car-following MPC,
     lane-change speed QP, the standard method's eq 34); the GDM and road smoothing QPs
-    are always clarabel's."""
+    are clarabel's (the standard method's path smoothing by banded solves first,
+    ``band_qp``, clarabel behind them)."""
 
     solver: str = "daqp"  # "daqp" (falls back to clarabel on any failure) or "clarabel"
 

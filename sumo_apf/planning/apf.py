@@ -60,7 +60,7 @@ from sumo_apf.errors import ConfigError
 from sumo_apf.geometry.lanes import LaneLayout
 
 ArrayLike = np.ndarray | float
-_UNIFORM_MARGIN = 1e-6  # [m] see HazardField.uniform_until
+UNIFORM_MARGIN = 1e-6  # [m] how far short of a change uniform_until's bounds stop
 
 
 @dataclass(frozen=True)
@@ -267,10 +267,10 @@ class HazardField:
         leaves its regime (1 beyond S_t of every obstacle, 0 within S_d of one; at a lane
         centre A(d) and its slope are 0 and A(s) drops out of the gradient), at P_A's aim
         point, and where an obstacle's exponent reaches the cut-off of its repulsion.
-        Each bound is kept ``_UNIFORM_MARGIN`` short, far above the rounding of the
+        Each bound is kept ``UNIFORM_MARGIN`` short, far above the rounding of the
         expressions it mirrors.
         """
-        m = _UNIFORM_MARGIN
+        m = UNIFORM_MARGIN
         (obstacles, obstacle_s, half_offset, _, _, _, neg_c1, c2, _, _, _, _, _,
          cutoff) = self._point_terms  # fmt: skip
         starts, secs = self._sections

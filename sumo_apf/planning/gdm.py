@@ -63,7 +63,7 @@ import scipy.sparse as sp
 from scipy.linalg import solve_banded
 
 from sumo_apf.config import GRAVITY, ApfParams, VehicleParams
-from sumo_apf.planning.apf import HazardField
+from sumo_apf.planning.apf import UNIFORM_MARGIN, HazardField
 from sumo_apf.qp import PersistentQp, default_settings
 
 SPEED_FLOOR = 1.0  # [m/s] below: the curvature bound of eq 16 uses this speed (no v = 0)
@@ -358,7 +358,7 @@ def _uniform_run(field: HazardField, s: float, d: float, ds: float, goal_s: floa
     of a descent standing still in d at (s, d), as long as the field is the same along
     s there (``HazardField.uniform_until``) and no stop test of ``descend`` can fire: the
     goal, the aim point, a trap box this d is inside of. Empty if there is none."""
-    m = 1e-6
+    m = UNIFORM_MARGIN
     bound = field.uniform_until(s, d)
     if goal_s is not None:
         bound = min(bound, goal_s - m)

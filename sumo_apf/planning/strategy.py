@@ -202,8 +202,6 @@ class ApfPlanner:
                     path = self._lane_change_path(ego, traffic, leader, target_lane)
                 if path is None:
                     continue
-                if not self._done_before_a_stop(ego, traffic, path, target_lane):
-                    continue
                 with clock.section("speed"):
                     if is_wall(leader.id):
                         speed, let_pass = self._merge_speed(ego, traffic, path, target_lane)
@@ -306,14 +304,16 @@ class ApfPlanner:
         path = plan_path(field, ego.s, ego.d, self.cfg.vehicle, slope, bend, settle_by)
         if not path.ok:
             return None
+        arrival = self._arrival(ego, path, target_lane)
         # A change bent tighter than the car can turn is no path: one planned in a
         # junction's exit moved 3.4 m across within 5 m, and its speed cap (0.1 m/s)
         # held the car standing. The change only (what the speed QP plans on): the
         # settling tail may follow the target lane into a tight junction turn.
         veh = self.cfg.vehicle
         tightest = math.tan(veh.max_steer) / veh.wheelbase
-        change = self._curvature_of(path)[: self._arrival(ego, path, target_lane) + 1]
-        return path if np.max(np.abs(change)) <= tightest else None
+        if np.max(np.abs(self._curvature_of(path)[: arrival + 1])) > tightest:
+            return None
+        return path if self._done_before_a_stop(ego, traffic, path, arrival, target_lane) else None
 
     def _to_position(self, ego, traffic, leader: Leader) -> tuple[float, float, float]:
         """(s [m], d [m], v [m/s]) of the TO for the GDM: now (the paper's, "none"), or
@@ -405,18 +405,20 @@ class ApfPlanner:
         arrived &= path.s > ego.s
         return int(np.argmax(arrived)) if arrived.any() else len(path.s) - 1
 
-    def _done_before_a_stop(self, ego, traffic: Neighbours, path: GdmPath, lane: int) -> bool:
-        """Whether the change is done (``_arrival``) with the ego's front d_0 short of the
-        first standing vehicle, stop line or lane end ahead in the target lane. One that is
-        not leaves the ego standing across the lane line, and SUMO's drivers in the lane
-        it stands into do not see it (they see it in one lane): driven cars waiting across
-        a line at a red light and at a lane end were run into at 11 and 13 m/s (a generated
-        spider network, 30 % driven)."""
+    def _done_before_a_stop(
+        self, ego, traffic: Neighbours, path: GdmPath, arrival: int, lane: int
+    ) -> bool:
+        """Whether the change, done at path index ``arrival`` (``_arrival``), is done with
+        the ego's front d_0 short of the first standing vehicle, stop line or lane end
+        ahead in the target lane. One that is not leaves the ego standing across the lane
+        line, and SUMO's drivers in the lane it stands into do not see it (they see it in
+        one lane): driven cars waiting across a line at a red light and at a lane end were
+        run into at 11 and 13 m/s (a generated spider network, 30 % driven)."""
         sel = (traffic.lane == lane) & (traffic.s > ego.s) & (traffic.speed < _STANDING_SPEED)
         if not sel.any():
             return True
         rear = float(np.min(traffic.s[sel] - 0.5 * traffic.length[sel]))
-        front = float(path.s[self._arrival(ego, path, lane)]) + 0.5 * self.cfg.vehicle.length
+        front = float(path.s[arrival]) + 0.5 * self.cfg.vehicle.length
         return front + self.cfg.apf.standstill_distance <= rear
 
     def _curvature_of(self, path: GdmPath) -> np.ndarray:
