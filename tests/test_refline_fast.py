@@ -1,4 +1,7 @@
-"""The projection's whole-array code against the plain numpy it replaced, bit for bit."""
+"""The projection's fast code (complex numbers, plain floats for a few points) against
+plain numpy of the same algorithm: the nearest table point, one step along its tangent,
+Newton's method. Equal to rounding (numpy's complex products are fused), and the
+iterations stop on the same test, so within a nanometre."""
 
 from __future__ import annotations
 
@@ -17,7 +20,23 @@ def _reference_all(curve, u):
             6.0 * c3 * t + 2.0 * c2)  # fmt: skip
 
 
-def _reference_newton(line, p, s, lo, hi):
+_NM = 1e-9  # [m]
+
+
+def _close(got, want):
+    np.testing.assert_allclose(got, want, rtol=0.0, atol=_NM)
+
+
+def _reference_seed(line, p, k, lo, hi):
+    t = line._curve(line._s_table[k], 1)
+    t = t / np.hypot(t[..., 0], t[..., 1])[..., None]
+    along = np.sum((p - line._table_xy[k]) * t, axis=-1)
+    return np.clip(line._s_table[k] + np.clip(along, -R._TABLE_SPACING, R._TABLE_SPACING),
+                   lo, hi)  # fmt: skip
+
+
+def _reference_newton(line, p, k, lo, hi):
+    s = _reference_seed(line, p, k, lo, hi)
     for _ in range(R._NEWTON_ITERATIONS):
         c, d1, d2 = _reference_all(line._curve, s)
         diff = c - p
@@ -42,8 +61,8 @@ def _reference_window(line, x, y, s_lo, s_hi):
                      len(line._s_table) - 1)  # fmt: skip
     cand = line._table_xy[idx]
     dist = (cand[..., 0] - px[..., None]) ** 2 + (cand[..., 1] - py[..., None]) ** 2
-    s = line._s_table[np.take_along_axis(idx, np.argmin(dist, -1)[..., None], -1)[..., 0]]
-    return _reference_newton(line, np.stack([px, py], axis=-1), s, lo, hi)
+    k = np.take_along_axis(idx, np.argmin(dist, -1)[..., None], -1)[..., 0]
+    return _reference_newton(line, np.stack([px, py], axis=-1), k, lo, hi)
 
 
 def _random_line(rng) -> R.ReferenceLine:
@@ -53,7 +72,7 @@ def _random_line(rng) -> R.ReferenceLine:
 
 
 @pytest.mark.parametrize("seed", range(15))
-def test_projection_is_bitwise_the_reference(seed):
+def test_projection_is_the_reference(seed):
     rng = np.random.default_rng(seed)
     line = _random_line(rng)
     n = int(rng.integers(1, 80))
@@ -65,21 +84,21 @@ def test_projection_is_bitwise_the_reference(seed):
     lo, hi = s_true - rng.uniform(0, 20, n), s_true + rng.uniform(-5, 20, n)  # hi < lo too
     for got, want in zip(line.to_frenet_window(x, y, lo, hi),
                          _reference_window(line, x, y, lo, hi), strict=True):  # fmt: skip
-        np.testing.assert_array_equal(got, want)
+        _close(got, want)
     _, idx = line._tree.query(np.stack([x, y], -1))
     p = np.stack([x, y], -1)
     for got, want in zip(line.to_frenet(x, y),
-                         _reference_newton(line, p, line._s_table[idx], 0.0, line.length),
+                         _reference_newton(line, p, idx, 0.0, line.length),
                          strict=True):  # fmt: skip
-        np.testing.assert_array_equal(got, want)
+        _close(got, want)
     sw, dw = line.to_frenet_window(x.reshape(-1, 1), y.reshape(-1, 1), lo[:, None], hi[:, None])
     assert sw.shape == (n, 1) and dw.shape == (n, 1)
 
 
 @pytest.mark.parametrize("seed", range(30))
-def test_few_points_plain_float_path_is_bitwise_the_reference(seed):
+def test_few_points_plain_float_path_is_the_reference(seed):
     """Up to geometry.PLAIN_FLOAT_MAX points take the plain-float Newton loop (the windowed
-    projection and the whole-line one): the same floats."""
+    projection and the whole-line one): the same values."""
     rng = np.random.default_rng(100 + seed)
     line = _random_line(rng)
     n = int(rng.integers(0, PLAIN_FLOAT_MAX + 1))
@@ -89,16 +108,16 @@ def test_few_points_plain_float_path_is_bitwise_the_reference(seed):
     for got, want in zip(line.to_frenet_window(x, y, lo, hi),
                          _reference_window(line, x, y, lo, hi), strict=True):  # fmt: skip
         assert got.dtype == want.dtype and got.shape == want.shape
-        np.testing.assert_array_equal(got, want)
+        _close(got, want)
     p = np.stack([x, y], -1)
     _, idx = line._tree.query(p)
     for got, want in zip(line.to_frenet(x, y),
-                         _reference_newton(line, p, line._s_table[idx], 0.0, line.length),
+                         _reference_newton(line, p, idx, 0.0, line.length),
                          strict=True):  # fmt: skip
         assert got.dtype == want.dtype and got.shape == want.shape
-        np.testing.assert_array_equal(got, want)
+        _close(got, want)
     if n:  # scalars and broadcasting through the same path
         got = line.to_frenet_window(x[0], y[0], lo[0], hi)
         want = _reference_window(line, x[0], y[0], lo[0], hi)
         for g, w in zip(got, want, strict=True):
-            np.testing.assert_array_equal(g, w)
+            _close(g, w)

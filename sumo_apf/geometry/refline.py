@@ -77,6 +77,10 @@ class _PiecewiseCubic:
         self._interior = self.breaks[1:-1]
         c3, c2, c1, c0 = self.c
         self._table = np.stack([c3, c2, c1, c0, 3.0 * c3, 2.0 * c2, 6.0 * c3], axis=1)
+        # the same as complex numbers x + iy, one row per factor: the projection's Newton
+        # loop on points as complex numbers takes half the numpy calls of x and y apart
+        z = self._table[..., 0] + 1j * self._table[..., 1]
+        self._ztable = np.ascontiguousarray(z.T)  # (7, pieces)
 
     def piece(self, u: float) -> tuple[float, list[float]]:
         """(u - break, [c3x, c2x, c1x, c0x, c3y, ...]) of the piece holding scalar u."""
@@ -120,6 +124,14 @@ class _PiecewiseCubic:
         return ((c3 * t + c2) * t + c1) * t + g[..., 3, :], (
             g[..., 4, :] * t + g[..., 5, :]
         ) * t + c1
+
+    def all_complex(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``all`` of a 1-D u as complex numbers x + iy (rounding may differ in the
+        last bit: numpy's complex products are fused)."""
+        i = np.searchsorted(self._interior, u, side="right")
+        t = u - self.breaks[i]
+        c3, c2, c1, c0, c3x3, c2x2, c3x6 = self._ztable[:, i]
+        return ((c3 * t + c2) * t + c1) * t + c0, (c3x3 * t + c2x2) * t + c1, c3x6 * t + c2x2
 
     def all(self, u) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Position, first and second derivative at u (``__call__``'s arithmetic)."""
@@ -190,9 +202,15 @@ class ReferenceLine:
         self._s_table = np.linspace(0.0, self.length, n_table)
         self._table_xy = self._spline(self._s_table)
         self._table_x, self._table_y = self._table_xy[:, 0].copy(), self._table_xy[:, 1].copy()
+        self._table_z = self._table_x + 1j * self._table_y
+        # unit tangents there: the seed's first step along the tangent (``_seeded``)
+        tangent = self._d1(self._s_table)
+        self._table_t = (tangent[:, 0] + 1j * tangent[:, 1]) / np.hypot(*tangent.T)
+        self._table_rows = list(zip(self._s_table.tolist(), self._table_x.tolist(),
+                                    self._table_y.tolist(), self._table_t.real.tolist(),
+                                    self._table_t.imag.tolist(), strict=True))  # fmt: skip
         self._last_row = len(self._s_table) - 1
         self._tree = cKDTree(self._table_xy)
-        self._s_table_list = self._s_table.tolist()
 
     # ---- scalar fast paths (one point, plain floats; same arithmetic as the arrays')
 
@@ -214,13 +232,29 @@ class ReferenceLine:
         itself (loops, a route that revisits its edges, tight hairpins).
         """
         i0 = max(int(math.floor(s_lo / _TABLE_SPACING)), 0)
-        i1 = min(int(math.ceil(s_hi / _TABLE_SPACING)), len(self._s_table_list) - 1)
+        i1 = min(int(math.ceil(s_hi / _TABLE_SPACING)), self._last_row)
         if i1 < i0:
-            i0 = i1 = min(max(i0, 0), len(self._s_table_list) - 1)
+            i0 = i1 = min(max(i0, 0), self._last_row)
         window = self._table_xy[i0 : i1 + 1]
-        k = int(np.argmin((window[:, 0] - x) ** 2 + (window[:, 1] - y) ** 2))
+        k = i0 + int(np.argmin((window[:, 0] - x) ** 2 + (window[:, 1] - y) ** 2))
         lo, hi = max(s_lo, 0.0), min(s_hi, self.length)
-        return self._newton_point(float(x), float(y), self._s_table_list[i0 + k], lo, hi)
+        x, y = float(x), float(y)
+        return self._newton_point(x, y, self._seeded_at(k, x, y, lo, hi), lo, hi)
+
+    def _seeded_at(self, k: int, x: float, y: float, lo: float, hi: float) -> float:
+        """``_seeded`` of one point in plain floats."""
+        s, cx, cy, tx, ty = self._table_rows[k]
+        along = _clamp((x - cx) * tx + (y - cy) * ty, -_TABLE_SPACING, _TABLE_SPACING)
+        return _clamp(s + along, lo, hi)
+
+    def _seeded(self, k: np.ndarray, p: np.ndarray, lo, hi) -> np.ndarray:
+        """Newton's seed for complex points p nearest to table row k: the table's s plus
+        the step along its tangent to p's foot (one Newton step without curvature, from
+        the table alone), within [lo, hi]. From the table point itself the loop took one
+        step more, at the cost of a spline evaluation."""
+        along = ((p - self._table_z[k]) * self._table_t[k].conj()).real
+        along = np.minimum(np.maximum(along, -_TABLE_SPACING), _TABLE_SPACING)
+        return np.minimum(np.maximum(self._s_table[k] + along, lo), hi)
 
     def to_frenet_window(self, x, y, s_lo, s_hi) -> tuple[np.ndarray, np.ndarray]:
         """[m] ``to_frenet`` with each point's s searched only within its [s_lo, s_hi]."""
@@ -237,19 +271,22 @@ class ReferenceLine:
         width = int((i1 - i0).max(initial=0)) + 1
         idx = np.minimum(np.minimum(i0[:, None] + np.arange(width), i1[:, None]), self._last_row)
         dist = (self._table_x[idx] - px[:, None]) ** 2 + (self._table_y[idx] - py[:, None]) ** 2
-        s = self._s_table[idx[np.arange(len(idx)), dist.argmin(-1)]]
-        if len(s) <= PLAIN_FLOAT_MAX:
-            s, d = self._newton_plain(px.tolist(), py.tolist(), s.tolist(), lo.tolist(),
+        k = idx[np.arange(len(idx)), dist.argmin(-1)]
+        if len(k) <= PLAIN_FLOAT_MAX:
+            s, d = self._newton_plain(px.tolist(), py.tolist(), k.tolist(), lo.tolist(),
                                       hi.tolist())  # fmt: skip
         else:
-            s, d = self._newton(np.stack([px, py], axis=-1), s, lo, hi)
+            p = px + 1j * py
+            s, d = self._newton(p, self._seeded(k, p, lo, hi), lo, hi)
         return s.reshape(shape), d.reshape(shape)
 
-    def _newton_plain(self, px: list, py: list, s: list, lo: list, hi: list):
-        """``_newton`` of a few points in plain floats: the same arithmetic, and every
-        point iterated as often as the arrays' loop does (until all have converged), so
-        the same floats."""
-        n = len(s)
+    def _newton_plain(self, px: list, py: list, k: list, lo: list, hi: list):
+        """``_newton`` of a few points seeded at table rows k, in plain floats: the same
+        arithmetic (up to the last bit of numpy's complex products), and every point
+        iterated as often as the arrays' loop does (until all have converged)."""
+        n = len(k)
+        seeded_at = self._seeded_at
+        s = [seeded_at(*a) for a in zip(k, px, py, lo, hi, strict=True)]
         all_scalar = self._curve.all_scalar
         for _ in range(_NEWTON_ITERATIONS):
             converged = True
@@ -287,25 +324,23 @@ class ReferenceLine:
         return s, (tx * ey - ty * ex) / math.hypot(tx, ty)
 
     def _newton(self, p: np.ndarray, s: np.ndarray, lo, hi) -> tuple[np.ndarray, np.ndarray]:
-        # Components written out (x * x + y * y is np.sum's value over two) and clips as
-        # maximum / minimum: the same floats in fewer numpy calls (tests/test_geometry.py).
-        px, py = p[..., 0], p[..., 1]
+        """Newton's method on g(s) = (c(s) - p) . c'(s) for 1-D complex points p from s,
+        within [lo, hi]: each step at most a table spacing, none where g' <= 1e-9 (past
+        the centre of curvature g' changes sign), until every step < _NEWTON_TOLERANCE.
+        In complex numbers a . b is Re(a conj(b)), a x b is Im(conj(a) b)."""
+        all_complex = self._curve.all_complex
         for _ in range(_NEWTON_ITERATIONS):
-            c, d1, d2 = self._curve.all(s)
-            ex, ey = c[..., 0] - px, c[..., 1] - py
-            ax, ay = d1[..., 0], d1[..., 1]
-            g = ex * ax + ey * ay
-            dg = (ax * ax + ay * ay) + (ex * d2[..., 0] + ey * d2[..., 1])
-            ok = dg > 1e-9
-            step = np.where(ok, g / np.where(ok, dg, 1.0), 0.0)
+            c, d1, d2 = all_complex(s)
+            e = c - p
+            g = (e * d1.conj()).real
+            dg = (d1 * d1.conj()).real + (e * d2.conj()).real
+            step = np.divide(g, dg, out=np.zeros_like(g), where=dg > 1e-9)
             clipped = np.minimum(np.maximum(step, -_TABLE_SPACING), _TABLE_SPACING)
             s = np.minimum(np.maximum(s - clipped, lo), hi)
             if (np.abs(step) < _NEWTON_TOLERANCE).all():
                 break
-        c, t, _ = self._curve.all(s)
-        ex, ey = px - c[..., 0], py - c[..., 1]
-        d = (t[..., 0] * ey - t[..., 1] * ex) / np.hypot(t[..., 0], t[..., 1])
-        return s, d
+        c, t, _ = all_complex(s)
+        return s, ((p - c) * t.conj()).imag / np.abs(t)
 
     def position(self, s: np.ndarray | float) -> np.ndarray:
         """[m] (…, 2) centreline point at arc length s."""
@@ -345,10 +380,11 @@ class ReferenceLine:
         g(s) = (c(s) - p) . c'(s) = 0. Points beyond either end get s clamped to it.
         """
         px, py = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
-        p = np.stack([px, py], axis=-1)
-        _, idx = self._tree.query(p)
+        _, k = self._tree.query(np.stack([px, py], axis=-1))
         if px.ndim == 1 and len(px) <= PLAIN_FLOAT_MAX:  # a few vehicles off the corridor
             n = len(px)
-            return self._newton_plain(px.tolist(), py.tolist(), self._s_table[idx].tolist(),
-                                      [0.0] * n, [self.length] * n)  # fmt: skip
-        return self._newton(p, self._s_table[idx], 0.0, self.length)
+            return self._newton_plain(px.tolist(), py.tolist(), k.tolist(), [0.0] * n,
+                                      [self.length] * n)  # fmt: skip
+        p = (px + 1j * py).ravel()
+        s, d = self._newton(p, self._seeded(np.ravel(k), p, 0.0, self.length), 0.0, self.length)
+        return s.reshape(px.shape), d.reshape(px.shape)
