@@ -20,7 +20,7 @@ from sumo_apf.geometry.lanes import LaneLayout, LaneSection
 from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.planning import gdm
 from sumo_apf.planning.apf import HazardField, Obstacle
-from sumo_apf.planning.gdm import Descent, GdmPath, descend, plan_path
+from sumo_apf.planning.gdm import Descent, GdmPath, descend, difference, plan_path
 
 P = ApfParams()
 VEH = VehicleParams()
@@ -308,16 +308,26 @@ def test_work_per_plan():
     assert (info.misses, info.hits) == (1, 4)
 
 
-def test_the_reused_smoothing_solver_holds_each_plans_p():
+@pytest.mark.parametrize("n, h", [(7, 1.0), (40, 1.0), (133, 1.0), (40, 0.5), (61, 1.7)])
+def test_the_reused_smoothing_solver_holds_each_plans_p(n, h):
     """The P data each plan scatters into the reused solver is 2 h (I / l^3 + D3'D3 l^3)
-    entry for entry, in the solver's pattern order."""
-    n, h, ell = 40, 1.0, 12.5
+    entry for entry, in the solver's pattern order, and A holds the rows gdm.py lists:
+    the start's d, slope and curvature, the end's three d, the bounds, +-D2."""
+    ell = 12.5
     qp, eye, jerk = gdm._smoothing_solver(n, h, False)
-    D3tD3, identity, _ = gdm._qp_structure(n, h, False)
+    D3 = difference(n, 3, h)
     P = qp.P_pattern.copy()
     P.data = 2.0 * h * (eye / ell**3 + jerk * ell**3)
-    expected = scipy.sparse.triu(2.0 * h * (identity / ell**3 + D3tD3 * ell**3))
-    assert abs(P - expected).max() == 0.0
+    expected = scipy.sparse.triu(2.0 * h * (scipy.sparse.eye(n) / ell**3 + D3.T @ D3 * ell**3))
+    assert abs(P - expected).max() <= 1e-12 * abs(expected).max()
+    start = np.zeros((3, n))
+    start[0, 0], start[1, :2], start[2, :3] = 1.0, (-1.0, 1.0), (1.0, -2.0, 1.0)
+    end = np.eye(n)[-3:]
+    D2 = difference(n, 2, h).toarray()
+    for curvature_rows in (False, True):
+        qp = gdm._smoothing_solver(n, h, curvature_rows)[0]
+        rows = [start, end, np.eye(n), -np.eye(n)] + ([D2, -D2] if curvature_rows else [])
+        np.testing.assert_allclose(qp.A_pattern.toarray(), np.vstack(rows), rtol=1e-15)
 
 
 # ------------------------------------------------------------------ uniform stretches

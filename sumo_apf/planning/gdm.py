@@ -398,21 +398,39 @@ def smoothing_settings() -> clarabel.DefaultSettings:
     return settings
 
 
-def _qp_structure(
-    n: int, h: float, curvature_rows: bool
-) -> tuple[sp.csc_matrix, sp.csc_matrix, sp.csc_matrix]:
-    """(D3'D3, identity, A) of the smoothing QP on n points of spacing h (built once per
-    grid, by the cached ``_smoothing_solver``)."""
-    D3 = difference(n, 3, h)
-    eye = sp.eye(n, format="csc")
-    E = eye[[0, 1, 2, n - 3, n - 2, n - 1]]
-    # row 1: d_1 - d_0 (slope at the ego); row 2: d_2 - 2 d_1 + d_0 (its curvature)
-    E = E + sp.csr_matrix(([-1.0, 1.0, -2.0], ([1, 2, 2], [0, 0, 1])), shape=E.shape)
-    blocks = [E, eye, -eye]
-    if curvature_rows:
-        D2 = difference(n, 2, h)
-        blocks += [D2, -D2]
-    return sp.csc_matrix(D3.T @ D3), eye, sp.vstack(blocks, format="csc")
+_JERK = np.array([-1.0, 3.0, -3.0, 1.0])  # a third difference's weights
+_CURVE = np.array([1.0, -2.0, 1.0])  # a second difference's
+
+
+def _qp_structure(n: int, h: float, curvature_rows: bool) -> tuple[sp.csc_matrix, sp.csc_matrix]:
+    """(upper triangle of D3'D3, A) of the smoothing QP on n points of spacing h, in
+    sorted CSC, from index arrays (scipy.sparse's slicing and stacking took 0.6-1.2 ms of
+    a grid's 1-2 ms solver build, once per path length). Every entry of D3'D3's band is
+    stored: I + D3'D3 has its pattern."""
+    # D3'D3 = sum over D3's rows of the outer product of its weights at columns i..i+3
+    a, b = np.triu_indices(4)
+    i = np.arange(n - 3)[:, None]
+    jerk = sp.coo_matrix(
+        (np.tile(np.outer(_JERK, _JERK)[a, b] / h**6, n - 3), ((i + a).ravel(), (i + b).ravel())),
+        shape=(n, n),
+    ).tocsc()
+    j = np.arange(n)
+    # rows 0-5: d_0, d_1 - d_0 (slope at the ego), d_2 - 2 d_1 + d_0 (its curvature), the
+    # end's three d; then the bounds d <= hi, -d <= -lo; then +-D2 (the curvature rows)
+    rows = [np.array([0, 1, 1, 2, 2, 2, 3, 4, 5]), 6 + j, 6 + n + j]
+    cols = [np.array([0, 1, 0, 2, 0, 1, n - 3, n - 2, n - 1]), j, j]
+    values = [np.array([1.0, 1.0, -1.0, 1.0, 1.0, -2.0, 1.0, 1.0, 1.0]), np.ones(n), -np.ones(n)]
+    if curvature_rows:  # +-D2: row i is (d_i - 2 d_i+1 + d_i+2) / h^2
+        i2 = np.repeat(np.arange(n - 2), 3)
+        c2, v2 = i2 + np.tile(np.arange(3), n - 2), np.tile(_CURVE / h**2, n - 2)
+        rows += [6 + 2 * n + i2, 6 + 2 * n + (n - 2) + i2]
+        cols += [c2, c2]
+        values += [v2, -v2]
+    m = 6 + 2 * n + (2 * (n - 2) if curvature_rows else 0)
+    A = sp.coo_matrix(
+        (np.concatenate(values), (np.concatenate(rows), np.concatenate(cols))), shape=(m, n)
+    ).tocsc()
+    return jerk, A
 
 
 @lru_cache(maxsize=64)
@@ -425,12 +443,14 @@ def _smoothing_solver(
     and every answer, is the same whatever was solved before; a solver built at l >= 10
     stopped at AlmostSolved on most paths, this one solves them (objectives within
     1e-6 of the best of l = 1, 3, 10)."""
-    jerk, eye, A = _qp_structure(n, h, curvature_rows)
-    qp = PersistentQp(eye + jerk, A, n_eq=6, settings=smoothing_settings())
-    pattern = qp.P_pattern
-    rows = pattern.indices
-    cols = np.repeat(np.arange(n), np.diff(pattern.indptr))
-    return qp, (rows == cols).astype(float), np.asarray(jerk[rows, cols]).ravel()
+    jerk, A = _qp_structure(n, h, curvature_rows)
+    P = jerk.copy()
+    rows = P.indices
+    cols = np.repeat(np.arange(n), np.diff(P.indptr))
+    eye = (rows == cols).astype(float)
+    P.data = P.data + eye
+    qp = PersistentQp(P, A, n_eq=6, settings=smoothing_settings())
+    return qp, eye, jerk.data
 
 
 def _smoothing_qp(
