@@ -51,6 +51,17 @@ class Neighbours(_Vehicles):
     s: np.ndarray  # [m]
     d: np.ndarray  # [m]
     lane: np.ndarray  # [-]
+    # [m] the right- and leftmost d of the footprint, from its true position and heading
+    # (a car across a lane line reaches into both lanes; a feeder's d above is where it
+    # will enter); by default d -+ width / 2
+    d_lo: np.ndarray | None = None
+    d_hi: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.d_lo is None:
+            object.__setattr__(self, "d_lo", self.d - 0.5 * self.width)
+        if self.d_hi is None:
+            object.__setattr__(self, "d_hi", self.d + 0.5 * self.width)
 
     def __len__(self) -> int:
         return len(self.ids)
@@ -94,7 +105,7 @@ class Neighbours(_Vehicles):
         return cls((), z, z, z, z, z, z, z, z, z, np.zeros(0, dtype=int))
 
 
-_ARRAYS = ("x", "y", "yaw", "speed", "accel", "length", "width", "s", "d", "lane")
+_ARRAYS = ("x", "y", "yaw", "speed", "accel", "length", "width", "s", "d", "lane", "d_lo", "d_hi")
 
 
 @dataclass(frozen=True)
@@ -137,9 +148,11 @@ def place_on_road(
     if on.all() and not feeder.any():  # the common case, without the masks: the same floats
         s, d = line.to_frenet_window(x, y, s_est - _LOCATE_WINDOW, s_est + _LOCATE_WINDOW)
         lane = _lane_held(layout, s, d, lane)
+        d_lo, d_hi = _lateral_extent(line, det, s, d)
         return Neighbours(
-            det.ids, x, y, det.yaw, det.speed, det.accel, det.length, det.width, s, d, lane
-        )
+            det.ids, x, y, det.yaw, det.speed, det.accel, det.length, det.width, s, d, lane,
+            d_lo, d_hi,
+        )  # fmt: skip
     s, d = np.empty_like(x), np.empty_like(x)
     speed = det.speed
     off = ~on
@@ -153,11 +166,30 @@ def place_on_road(
         )
         s[mine], d[mine] = s_w, d_w
         lane[mine] = _lane_held(layout, s_w, d_w, lane[mine])
+    true_s, true_d = s, d
     if feeder.any():  # not on the road yet: where it will enter, on the lane it joins
+        true_s, true_d = s.copy(), d.copy()
+        true_s[feeder], true_d[feeder] = line.to_frenet_window(
+            x[feeder], y[feeder], s_est[feeder] - _LOCATE_WINDOW, s_est[feeder] + _LOCATE_WINDOW
+        )
         s[feeder] = s_est[feeder]
         # d of the lane it joins where that lane begins (it need not exist at s yet)
         d[feeder] = layout.centre(layout.next_present(s_est[feeder], lane[feeder]), lane[feeder])
-    return Neighbours(det.ids, x, y, det.yaw, speed, det.accel, det.length, det.width, s, d, lane)
+    d_lo, d_hi = _lateral_extent(line, det, true_s, true_d)
+    return Neighbours(det.ids, x, y, det.yaw, speed, det.accel, det.length, det.width, s, d, lane,
+                      d_lo, d_hi)  # fmt: skip
+
+
+def _lateral_extent(
+    line: ReferenceLine, det: Detections, s: np.ndarray, d: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """[m] (d_lo, d_hi) of each footprint centred at (s, d): half its length times
+    |sin| and half its width times |cos| of its heading against the line's. A 12 m truck
+    joining at 45 degrees from SUMO's on-ramp reached 1.3 m into the main road's lane its
+    centre was 5 m away from, and a driven car there ran into it."""
+    cos_rel, sin_rel = line.relative_heading(s, det.yaw)
+    half = 0.5 * (det.length * np.abs(sin_rel) + det.width * np.abs(cos_rel))
+    return d - half, d + half
 
 
 def _in_the_way(det: Detections, line: ReferenceLine, layout: LaneLayout, off: np.ndarray,

@@ -38,6 +38,17 @@ def test_circle_length_heading_and_curvature():
     np.testing.assert_allclose(heading - heading[0], (s - s[0]) / R, atol=1e-6)
 
 
+def test_circle_relative_heading():
+    """A heading yaw against the arc's at s (start_heading + s / R): cos and sin of the
+    difference."""
+    line = circle_line()
+    s = np.linspace(2.0, line.length - 2.0, 30)
+    yaw = np.linspace(-3.0, 3.0, 30)
+    cos_rel, sin_rel = line.relative_heading(s, yaw)
+    np.testing.assert_allclose(cos_rel, np.cos(yaw - s / R), atol=1e-6)
+    np.testing.assert_allclose(sin_rel, np.sin(yaw - s / R), atol=1e-6)
+
+
 def test_clockwise_circle_has_negative_curvature():
     pts = circle_line().position(np.linspace(0, 300, 301))[::-1]
     line = ReferenceLine(pts)

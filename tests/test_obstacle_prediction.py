@@ -228,8 +228,10 @@ def test_braking_leader_is_passed_earlier_with_ca(tmp_path):
 def test_cut_in_is_followed_earlier_with_lane(tmp_path):
     t_none, brake_none, gap_none, _ = _run("cut_in", "none", tmp_path, "cutter")
     t_lane, brake_lane, gap_lane, _ = _run("cut_in", "lane", tmp_path, "cutter")
-    # measured: leader at 3.65 s vs 2.25 s, braking > 1 m/s^2 from 3.69 s vs 2.31 s
-    # (1.4 s earlier); min gap in its lane 14.3 m vs 16.9 m
-    assert t_lane < t_none - 1.0
-    assert brake_lane < brake_none - 1.0
-    assert gap_lane > gap_none + 1.5
+    # measured: leader at 3.05 s vs 2.25 s, braking > 1 m/s^2 from 3.09 s vs 2.31 s
+    # (0.8 s earlier); min gap in its lane 17.0 m vs 17.8 m. (Without prediction the
+    # cutter is a leader once its footprint reaches 0.3 m into the ego's lane; by its
+    # centre alone that was at 3.65 s, and the gap fell to 14.3 m.)
+    assert t_lane < t_none - 0.5
+    assert brake_lane < brake_none - 0.5
+    assert gap_lane > gap_none + 0.5

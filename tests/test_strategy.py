@@ -293,6 +293,54 @@ def test_a_forced_merge_is_given_up_only_while_the_ego_can_still_wait(speed, giv
     assert p.change.let_pass == (("fast",) if gives_up else ())
 
 
+def test_a_forced_merge_past_giving_up_waits_short_of_the_lane_for_a_fast_follower():
+    """Lane 0 ends at 300 m; the ego merges at 1.5 m/s from 285 m, too near the end to give
+    the merge up (``_can_wait``). Then a car at 26.7 m/s is beside it and one at 27.8 m/s
+    110 m behind in the target lane: it waits short of where its footprint enters the
+    lane until the second has passed, then goes on. Following the car beside it (the
+    nearest ahead), it crept into the lane 1 m/s faster with the second still behind:
+    a car at the end of SUMO's on-ramp was so run into by a truck at 19 m/s."""
+    from sumo_apf.planning.road_hazards import lane_end_walls
+
+    lay = LaneLayout([LaneSection(0.0, (4.0, 4.0), route_ends=(300.0, np.inf))])
+    p = planner(lay)
+    s, v = 285.0, 1.5
+    p.plan(ego_at(s, 0.0, 0, v), lane_end_walls(LINE, lay, s, v, traffic(), p.cfg.road, 150.0))
+    path = p.change.path
+    entry = s + p._entry(s, path, 1)
+    reached_before_it_passed = -np.inf
+    for k in range(1, 101):  # 5 s: the ego drives its path at the planned speed
+        t = 0.05 * k
+        cars = traffic(("beside", 285.0 + 26.7 * t, 4.0, 1, 26.7),
+                       ("fast", 175.0 + 27.8 * t, 4.0, 1, 27.8))  # fmt: skip
+        d = float(np.interp(s, path.s, path.d))
+        ego = ego_at(s, d, int(d > 2.0), v)
+        ref = p.plan(ego, lane_end_walls(LINE, lay, s, v, cars, p.cfg.road, 150.0))
+        assert ref.mode == "change" and p.change.path is path
+        v_next = float(ref.sample(s + 0.025 * v + 1e-6)["speed"])
+        s, v = s + 0.025 * (v + v_next), v_next
+        if 175.0 + 27.8 * t < s:  # "fast" still behind
+            reached_before_it_passed = max(reached_before_it_passed, s)
+    assert reached_before_it_passed < entry - 0.4
+    assert s > entry - 1.0 and v > 2.0  # it has passed: the merge goes on
+
+
+@pytest.mark.parametrize("reach, leads", [(0.5, True), (0.2, False)])
+def test_a_car_across_the_lane_line_is_a_leader_in_both_lanes(reach, leads):
+    """A car 40 m ahead with its centre in lane 1 and its footprint ``reach`` [m] into the
+    ego's lane 0 (the lanes 4 m wide, lane 0 from d = -2 to 2): 0.3 m or more puts it in
+    lane 0 too. By its centre alone, a driven car on SUMO's ramp did not see a truck
+    joining at 45 degrees across its lane (50 % driven, seed 1)."""
+    p = planner(layout((4.0, 4.0)))
+    ego = ego_at(100.0, 0.0, 0, speed=10.0)
+    d = 2.0 - reach + 0.9  # its right edge (half width 0.9) reach into lane 0
+    cars = traffic(("across", 140.0, d, 1, 5.0))
+    assert cars.lane[0] == 1 and cars.d_lo[0] == pytest.approx(2.0 - reach)
+    leader = p.leader(ego, cars, 0)
+    assert (leader is not None and leader.id == "across") == leads
+    assert p.leader(ego, cars, 1).id == "across"
+
+
 def test_no_gap_yet_the_ego_drives_on_along_its_ending_lane_at_the_flows_speed():
     """Lane 0 ends at 400 m, the ego at 10 m/s at 300 m, and beside it a dense column
     at 20 m/s with no gap it can take. It does not follow the end as a standing leader
@@ -334,27 +382,28 @@ def test_a_change_that_would_stand_across_the_line_is_not_begun(to_line):
         assert ref.mode == "change" and p.change.target_lane == 0
 
 
-def test_a_change_that_keeps_the_ego_standing_is_given_up():
-    """A committed change whose speed plan creeps below the controller's stop speed (which
-    then holds the car) while the ego stands in its lane: given up after 2 s, the ego
-    follows in its lane. (Its path bent around a tight turn capped the plan at ~0.1 m/s:
-    a driven car stood a minute in a grid junction's exit, and SUMO's cars ran into it
-    four times; here the committed path's curvature is set so.)"""
+@pytest.mark.parametrize("curvature, speed", [(500.0, 0.0), (20.0, 0.5)])
+def test_a_change_that_keeps_the_ego_standing_is_given_up(curvature, speed):
+    """A committed change whose speed plan creeps below 1 m/s while the ego stands or
+    crawls in its lane: given up after 2 s, the ego follows in its lane. (Its path bent
+    around a tight turn capped the plan at ~0.1 m/s: a driven car stood a minute in a grid
+    junction's exit, and SUMO's cars ran into it four times; here the committed path's
+    curvature is set so. One out of a queue crawled 17 s across at 0.33 m/s.)"""
     p = planner(layout((4.0, 4.0)))
     cars = traffic(("to", 140.0, 0.0, 0, 0.0))
     p.plan(ego_at(100.0, 0.0, 0, speed=5.0), cars)
     assert p.change is not None
-    bent = np.full(p.change.path.s.shape, 500.0)
+    bent = np.full(p.change.path.s.shape, curvature)
     bent.flags.writeable = False
     first = p.change.path
     p._path_curvature = (first, bent)
     modes = []
     for k in range(60):
-        ego = EgoObservation(0.05 * k, 100.0, 0.0, 0.0, 0.0, 0.0, 100.0, 0.0, 0)
+        ego = EgoObservation(0.05 * k, 100.0, 0.0, 0.0, speed, 0.0, 100.0, 0.0, 0)
         ref = p.plan(ego, cars)
         modes.append(ref.mode)
         if ref.mode == "change":
-            assert ref.sample(101.0)["speed"] < p.cfg.longitudinal.stop_speed
+            assert ref.sample(101.0)["speed"] < 1.0
     given_up = modes.index("follow")
     assert 0.05 * given_up == pytest.approx(2.0, abs=0.051)
     # then tried again after strategy.retry_interval, on a new path

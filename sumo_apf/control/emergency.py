@@ -1,8 +1,9 @@
 """Emergency braking below the planner (an AEB layer; not in the paper).
 
-Every tracker tick, each vehicle ahead whose footprint overlaps the ego's path (its centre
-within the two half widths plus a margin of the d the ego's plan has where the vehicle
-is: a car the planned lane change passes is not in the way) is checked: the
+Every tracker tick, each vehicle ahead whose footprint overlaps the ego's path (its d
+range, ``Neighbours.d_lo`` to ``d_hi``, within half the ego's width plus a margin of the
+d the ego's plan has where the vehicle is: a car the planned lane change passes is not
+in the way) is checked: the
 deceleration that stops the closing before the gap falls to ``stop_gap``,
 
     a_req = (v - v_o)^2 / (2 (gap - stop_gap))    (closing, v > v_o),
@@ -93,9 +94,9 @@ class EmergencyBrake:
             and (key[0] is traffic and key[1] is path[0] and key[2] is path[1])
         ):
             return self._plan_parts
-        reach = 0.5 * (traffic.width + self.vehicle.width) + self.params.lateral_margin
+        reach = 0.5 * self.vehicle.width + self.params.lateral_margin
         d_there = d if path is None else np.interp(traffic.s, path[0], path[1])
-        in_path = np.abs(traffic.d - d_there) < reach
+        in_path = (traffic.d_lo < d_there + reach) & (traffic.d_hi > d_there - reach)
         parts = (in_path, traffic.s - 0.5 * traffic.length)
         if path is not None:  # held (not copied): the objects are the key
             self._plan_key, self._plan_parts = (traffic, path[0], path[1]), parts

@@ -133,6 +133,13 @@ class _PiecewiseCubic:
         c3, c2, c1, c0, c3x3, c2x2, c3x6 = self._ztable[:, i]
         return ((c3 * t + c2) * t + c1) * t + c0, (c3x3 * t + c2x2) * t + c1, c3x6 * t + c2x2
 
+    def derivative_complex(self, u: np.ndarray) -> np.ndarray:
+        """``all_complex``'s first derivative alone."""
+        i = np.searchsorted(self._interior, u, side="right")
+        t = u - self.breaks[i]
+        table = self._ztable
+        return (table[4, i] * t + table[5, i]) * t + table[2, i]
+
     def all(self, u) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Position, first and second derivative at u (``__call__``'s arithmetic)."""
         i = np.searchsorted(self._interior, u, side="right")
@@ -349,6 +356,12 @@ class ReferenceLine:
     def tangent(self, s: np.ndarray | float) -> np.ndarray:
         """(…, 2) derivative dc/ds (unit length up to the parameterisation error)."""
         return self._d1(clamp(s, 0.0, self.length))
+
+    def relative_heading(self, s: np.ndarray, yaw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(cos, sin) of headings ``yaw`` [rad] against the line's at 1-D s [m]."""
+        t = self._curve.derivative_complex(np.minimum(np.maximum(s, 0.0), self.length))
+        rel = t * np.exp(-1j * yaw) / np.abs(t)
+        return rel.real, -rel.imag
 
     def heading(self, s: np.ndarray | float) -> np.ndarray:
         """[rad] theta(s) = atan2(y_c', x_c'), counter-clockwise from +x."""

@@ -58,6 +58,7 @@ _END_SLACK = 1.0
 # must be done before it (``_done_before_a_stop``)
 _STANDING_SPEED = 0.5
 _STAND_TIME = 2.0  # [s] a committed change that keeps the ego standing this long is given up
+_CRAWL_SPEED = 1.0  # [m/s] ... or crawling below this
 
 
 @dataclass(frozen=True)
@@ -80,6 +81,8 @@ class _Change:
 
 
 _MAX_LET_PASS = 3  # [-] a forced merge tries the gaps behind up to this many followers
+_ENTRY_MARGIN = 0.5  # [m] a merge waiting for its gap stops this far short of the lane
+_REACH = 0.3  # [m] a footprint this far into a lane puts the car in it
 
 
 class ApfPlanner:
@@ -132,12 +135,25 @@ class ApfPlanner:
         return traffic.s - ego.s - 0.5 * traffic.length - self.cfg.vehicle.cg_to_front
 
     def _in_lane(self, traffic: Neighbours, lane: int) -> np.ndarray:
-        """Vehicles in ``lane`` now or, with prediction, at any time up to its horizon."""
-        now = traffic.lane == lane
+        """Vehicles in ``lane`` now (its centre there, or its footprint ``_REACH`` into
+        it: a car across a lane line is in both) or, with prediction, at any time up to
+        its horizon."""
+        now = (traffic.lane == lane) | self._reaches_into(traffic, lane)
         p = self.predicted
         if p is None or p.lane.shape[0] != len(traffic):
             return now
         return now | np.any(p.lane == lane, axis=1)
+
+    def _reaches_into(self, traffic: Neighbours, lane: int) -> np.ndarray:
+        """Vehicles on the ego's road whose footprint reaches ``_REACH`` into ``lane``."""
+        layout = self.road.layout
+        centre, half = layout.centre(traffic.s, lane), 0.5 * layout.width(traffic.s, lane)
+        return (
+            (traffic.lane >= 0)
+            & layout.has_lane(traffic.s, lane)
+            & (traffic.d_hi > centre - half + _REACH)
+            & (traffic.d_lo < centre + half - _REACH)
+        )
 
     def _predict(self, traffic: Neighbours) -> PredictedTraffic | None:
         if self.prediction == "none":
@@ -474,7 +490,10 @@ class ApfPlanner:
             self.change = None
             self.failed_try = (change.target_id, ego.t)
             return None
-        if not speed.ok:
+        hold = None if speed.ok else self._hold_before_entry(ego, change)
+        if hold is not None:
+            speed = hold
+        elif not speed.ok:
             # The gap closed once the ego crossed: keep the path, follow whoever is nearest
             # ahead.
             # The old lane's leader only while the ego's footprint is still in that lane
@@ -491,15 +510,34 @@ class ApfPlanner:
             ego, change.path, change.target_lane, speed, "change", change.target_id, info
         )
 
+    def _hold_before_entry(self, ego: EgoObservation, change: _Change) -> SpeedPlan | None:
+        """A forced merge past giving up (``_can_wait``) whose gap closed before the ego's
+        footprint entered the target lane: wait short of where it enters, if the ego can
+        stop there braking at ``speed.lc_max_decel``; None otherwise. Following whoever
+        was nearest ahead instead, a car at the end of SUMO's on-ramp crept at 1.4-2.9 m/s
+        into the main road's lane, where the truck it had planned to let pass came on at
+        27.8 m/s (50 % driven, seed 1). (Going on where the followers could brake
+        comfortably for it, it crept in bit by bit, and SUMO's cars, which see it in its
+        own lane only, ran into its front.)"""
+        if not is_wall(change.target_id) or ego.lane != change.from_lane:
+            return None
+        enter = self._entry(ego.s, change.path, change.target_lane) - _ENTRY_MARGIN
+        if enter <= 0.0 or ego.speed**2 / (2.0 * self.cfg.speed.lc_max_decel) > enter:
+            return None
+        # the MPC keeps ds_s to its stop point: put that point ds_s past where to stop
+        stop = enter + self.cfg.speed.cf_min_gap
+        hold = self.car_following.approach(ego.speed, ego.accel, stop, ego.speed)
+        return hold if hold.ok else None
+
     def _stands(self, ego: EgoObservation, speed: SpeedPlan) -> bool:
-        """Whether the committed change has kept the ego standing for ``_STAND_TIME``: the
-        ego and the plan's first second below the controller's stop speed (which holds a
-        standstill there). A plan creeping at 0.1 m/s, its speed capped by a path bent
-        around a tight turn, held a driven car in a grid junction's exit for a minute,
-        where four of SUMO's cars ran into it."""
-        stop = self.cfg.longitudinal.stop_speed
+        """Whether the committed change has kept the ego standing or crawling for
+        ``_STAND_TIME``: the ego and the plan's first second below ``_CRAWL_SPEED``. A plan
+        creeping at 0.1 m/s, its speed capped by a path bent around a tight turn, held a
+        driven car in a grid junction's exit for a minute, where four of SUMO's cars ran
+        into it; one at 0.33 m/s out of a queue behind a standing car took 17 s across the
+        line on SUMO's ramp (50 % driven, seed 1), run into by three of SUMO's cars."""
         soon = speed.t <= 1.0
-        if ego.speed >= stop or not speed.ok or np.max(speed.v[soon]) >= stop:
+        if ego.speed >= _CRAWL_SPEED or not speed.ok or np.max(speed.v[soon]) >= _CRAWL_SPEED:
             self._standing_since = None
             return False
         if self._standing_since is None:
