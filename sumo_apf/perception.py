@@ -21,6 +21,9 @@ _FEEDER_WAITING_SPEED = 0.5
 # [m] past the end of the line, a car in the junction there whose centre lies within its
 # half length and this of the end point stands in the ego's way
 _END_REACH = 5.0
+# [rad] a vehicle headed within this of the line moves along the road (its footprint's d
+# range counts); one headed further off is crossing or turning (``_lateral_extent``)
+_ALONG_ANGLE = math.radians(60.0)
 
 
 @dataclass(frozen=True)
@@ -166,16 +169,17 @@ def place_on_road(
         )
         s[mine], d[mine] = s_w, d_w
         lane[mine] = _lane_held(layout, s_w, d_w, lane[mine])
-    true_s, true_d = s, d
     if feeder.any():  # not on the road yet: where it will enter, on the lane it joins
-        true_s, true_d = s.copy(), d.copy()
-        true_s[feeder], true_d[feeder] = line.to_frenet_window(
-            x[feeder], y[feeder], s_est[feeder] - _LOCATE_WINDOW, s_est[feeder] + _LOCATE_WINDOW
-        )
         s[feeder] = s_est[feeder]
         # d of the lane it joins where that lane begins (it need not exist at s yet)
         d[feeder] = layout.centre(layout.next_present(s_est[feeder], lane[feeder]), lane[feeder])
-    d_lo, d_hi = _lateral_extent(line, det, true_s, true_d)
+    d_lo, d_hi = _lateral_extent(line, det, s, d)
+    # a feeder is where it will enter: its footprint where it is now may lie across the
+    # ego's lanes in a junction box, where the lanes of every approach overlap (a car
+    # crossing a grid junction to turn into the ego's road stood so in the ego's lane,
+    # and the ego changed lanes around it and stood in the box)
+    d_lo[feeder] = d[feeder] - 0.5 * det.width[feeder]
+    d_hi[feeder] = d[feeder] + 0.5 * det.width[feeder]
     return Neighbours(det.ids, x, y, det.yaw, speed, det.accel, det.length, det.width, s, d, lane,
                       d_lo, d_hi)  # fmt: skip
 
@@ -184,11 +188,13 @@ def _lateral_extent(
     line: ReferenceLine, det: Detections, s: np.ndarray, d: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """[m] (d_lo, d_hi) of each footprint centred at (s, d): half its length times
-    |sin| and half its width times |cos| of its heading against the line's. A 12 m truck
-    joining at 45 degrees from SUMO's on-ramp reached 1.3 m into the main road's lane its
-    centre was 5 m away from, and a driven car there ran into it."""
+    |sin| and half its width times |cos| of its heading against the line's (a car
+    changing lanes reaches into the lane it moves to before its centre does). Headed
+    more than ``_ALONG_ANGLE`` off the line (crossing or turning in a junction, which the
+    junction rules place), d -+ half its width."""
     cos_rel, sin_rel = line.relative_heading(s, det.yaw)
     half = 0.5 * (det.length * np.abs(sin_rel) + det.width * np.abs(cos_rel))
+    half = np.where(np.abs(cos_rel) >= math.cos(_ALONG_ANGLE), half, 0.5 * det.width)
     return d - half, d + half
 
 

@@ -201,7 +201,8 @@ def test_locate_of_a_few_vehicles_is_identical_to_the_loop(seed):
 @pytest.mark.parametrize("yaw", [0.0, 0.3, 0.25 * np.pi, 0.5 * np.pi, 2.5, -0.7])
 def test_a_footprints_d_range_is_that_of_its_corners(yaw):
     """place_on_road's d_lo, d_hi: the least and greatest d of the footprint's corners
-    (a straight road: d is y), whatever the heading; a car along the road spans d -+ w/2."""
+    (a straight road: d is y) for a heading within 60 degrees of the road's either way
+    (a car along the road spans d -+ w/2); headed across, d -+ w/2."""
     from sumo_apf.geometry.lanes import LaneLayout, LaneSection
     from sumo_apf.geometry.refline import ReferenceLine
     from sumo_apf.perception import Detections, place_on_road
@@ -219,14 +220,17 @@ def test_a_footprints_d_range_is_that_of_its_corners(yaw):
     for i in range(2):
         corner_y = [y[i] + a * 0.5 * length[i] * np.sin(yaw) + b * 0.5 * width[i] * np.cos(yaw)
                     for a in (-1, 1) for b in (-1, 1)]  # fmt: skip
+        if abs(np.cos(yaw)) < 0.5:  # across
+            corner_y = [y[i] - 0.5 * width[i], y[i] + 0.5 * width[i]]
         assert placed.d_lo[i] == pytest.approx(min(corner_y), abs=1e-9)
         assert placed.d_hi[i] == pytest.approx(max(corner_y), abs=1e-9)
 
 
-def test_a_feeders_d_range_is_where_it_is_not_where_it_will_enter():
+def test_a_feeders_d_range_is_where_it_will_enter():
     """A 12 m truck on a slip road joining lane 0 at 45 degrees, its centre 4.5 m right of
-    lane 0's: placed in lane 0 at the lane's centre (where it will enter), its footprint
-    reaches past that centre, as its corners do."""
+    lane 0's: placed in lane 0 at the lane's centre (where it will enter), its d range
+    is that lane's centre -+ half its width, not its footprint where it is (in a junction
+    box the lanes of every approach overlap)."""
     from sumo_apf.geometry.lanes import LaneLayout, LaneSection
     from sumo_apf.geometry.refline import ReferenceLine
     from sumo_apf.perception import Detections, place_on_road
@@ -238,12 +242,9 @@ def test_a_feeders_d_range_is_where_it_is_not_where_it_will_enter():
         CorridorLane("ramp_0", 0, np.array([0.0, 40.0]), np.array([180.0, 200.0]),
                      feeder=True),
     ])  # fmt: skip
-    yaw = 0.25 * np.pi
-    det = Detections(("truck",), np.array([196.0]), np.array([-4.5]), np.array([yaw]),
+    det = Detections(("truck",), np.array([196.0]), np.array([-4.5]), np.array([0.25 * np.pi]),
                      np.array([5.0]), np.zeros(1), np.array([12.0]), np.array([1.8]),
                      ("ramp_0",), np.array([32.0]))  # fmt: skip
     placed = place_on_road(det, line, layout, corridor, 150.0)
     assert placed.lane.tolist() == [0] and placed.d[0] == pytest.approx(0.0)
-    half = 0.5 * (12.0 * np.sin(yaw) + 1.8 * np.cos(yaw))
-    assert placed.d_hi[0] == pytest.approx(-4.5 + half, abs=1e-6)
-    assert placed.d_hi[0] > 0.3
+    assert (placed.d_lo[0], placed.d_hi[0]) == pytest.approx((-0.9, 0.9))
