@@ -107,6 +107,7 @@ class ApfPlanner:
         self.clock = StageClock(*PLAN_STAGES)  # [s] wall time of its path and speed parts
         self.predicted: PredictedTraffic | None = None  # this cycle's; None: "none"
         self._path_curvature: tuple[GdmPath, np.ndarray] | None = None  # (_curvature_of)
+        self._reach: tuple[Neighbours, np.ndarray] | None = None  # (_reaches_into)
         self._standing_since: float | None = None  # [s] a committed change stands (_stands)
 
     # -- perception helpers -------------------------------------------------------------
@@ -145,15 +146,20 @@ class ApfPlanner:
         return now | np.any(p.lane == lane, axis=1)
 
     def _reaches_into(self, traffic: Neighbours, lane: int) -> np.ndarray:
-        """Vehicles on the ego's road whose footprint reaches ``_REACH`` into ``lane``."""
-        layout = self.road.layout
-        centre, half = layout.centre(traffic.s, lane), 0.5 * layout.width(traffic.s, lane)
-        return (
-            (traffic.lane >= 0)
-            & layout.has_lane(traffic.s, lane)
-            & (traffic.d_hi > centre - half + _REACH)
-            & (traffic.d_lo < centre + half - _REACH)
-        )
+        """Vehicles on the ego's road whose footprint reaches ``_REACH`` into ``lane``:
+        for every lane at once, once per traffic (a cycle asks for several lanes)."""
+        cached = self._reach
+        if cached is None or cached[0] is not traffic:
+            layout = self.road.layout
+            centre, half = layout.centres(traffic.s), 0.5 * layout.widths(traffic.s)
+            # NaN where a lane does not exist: compares False
+            reach = (traffic.d_hi[:, None] > centre - half + _REACH) & (
+                traffic.d_lo[:, None] < centre + half - _REACH
+            )
+            reach &= (traffic.lane >= 0)[:, None]
+            cached = self._reach = (traffic, reach)
+        reach = cached[1]
+        return reach[:, lane] if 0 <= lane < reach.shape[1] else np.zeros(len(traffic), bool)
 
     def _predict(self, traffic: Neighbours) -> PredictedTraffic | None:
         if self.prediction == "none":
