@@ -172,7 +172,6 @@ class SpeedPlanParams:
     lc_max_accel: float = 2.0  # [m/s^2] a_max of a lane change: comfort, not performance
     lc_max_decel: float = 3.0  # [m/s^2] -a_min: a change that needs harder braking is not begun
     lc_min_speed: float = 0.0  # [m/s] v_min: the ego may slow but never reverse
-    lc_max_vehicles: int = 8  # [-] rows allocated for this many vehicles; more -> rebuild (x2)
     lc_slip_window_accel: float = 0.25  # [m/s^2] eq 16 uses max kappa over s_bar +- a t^2/2
     lc_slip_refinements: int = 2  # [-] re-solves with kappa at the planned s if eq 16 breaks
     # ---- car-following MPC (eqs 21-23)

@@ -29,6 +29,9 @@ import numpy as np
 import scipy.sparse as sp
 from threadpoolctl import ThreadpoolController
 
+from sumo_apf.daqp_rows import DAQP_INF as _DAQP_INF
+from sumo_apf.daqp_rows import CompactRows
+
 SOLVERS = ("daqp", "clarabel")
 
 _DAQP_STATUS = {
@@ -36,7 +39,7 @@ _DAQP_STATUS = {
     -4: "MaxIterations", -5: "NonConvex", -6: "OverdeterminedWarmStart", -7: "MaxTime",
 }  # fmt: skip
 _OK_STATUS = ("Solved", "AlmostSolved")
-_DAQP_INF = 1e30  # DAQP's "no bound"
+_DAQP_PRIMAL_TOL = 1e-6  # DAQP's default primal tolerance (on rows scaled to max |a| = 1)
 _SINGULAR_PIVOT = 1e-12  # [-] |pivot| / max |pivot| of an elimination block this small: singular
 
 
@@ -289,6 +292,7 @@ class DaqpQp(_DenseData):
         self._blower = np.full(m_in, -_DAQP_INF)
         self._sense = np.zeros(m_in, dtype=np.int32)
         self._warm = False  # self._sense holds the last solve's active set
+        self._model: daqp.Model | None = None  # the sparse route's DAQP workspace
 
     @property
     def P_pattern(self) -> sp.csc_matrix:
@@ -350,12 +354,11 @@ class DaqpQp(_DenseData):
     ) -> tuple[int, int, np.ndarray, np.ndarray]:  # fmt: skip
         """(exit flag, iterations, u, active rows) of DAQP warm started from the last
         answer's active set (a stale one retried cold); the next warm start kept."""
-        flag, u, iters, lam = self._daqp(H, A, used, f, upper)
+        flag, u, iters, active = self._daqp(H, A, used, f, upper)
         if flag < 0 and self._warm:  # a stale active set can be inconsistent: cold start
             self._warm = False
-            flag, u, retry, lam = self._daqp(H, A, used, f, upper)
+            flag, u, retry, active = self._daqp(H, A, used, f, upper)
             iters += retry
-        active = lam != 0.0
         self._warm = flag >= 0
         if self._warm:
             self._sense[:] = active  # DAQP's sense flag 1: in the warm start's active set
@@ -409,6 +412,8 @@ class DaqpQp(_DenseData):
     def _matrices(self) -> None:
         """Rebuild H and the non-zero rows of A_c (a zero row, 0 <= b, is switched off:
         DAQP's setup would still pay for it) where their numbers changed."""
+        if self._H is None or self._Ac is None:
+            self._model = None  # DAQP's factorisation of H and A_c: set up again
         if self._H is None:
             P = self._P_perm.fill(self._P_data)
             if self._T is None:
@@ -423,7 +428,9 @@ class DaqpQp(_DenseData):
             A_in = self._in.fill(self._A_data)
             A_c = A_in.toarray() if self._T is None else np.asarray(A_in @ self._T)
             self._used = np.any(A_c != 0.0, axis=1)
+            self._off = np.flatnonzero(~self._used)
             self._Ac = np.ascontiguousarray(A_c[self._used])
+            self._rows = CompactRows(self._Ac)
 
     def _vectors(
         self, q: np.ndarray, b: np.ndarray, shift: np.ndarray | None
@@ -439,24 +446,43 @@ class DaqpQp(_DenseData):
         self, H: np.ndarray, A: np.ndarray, used: np.ndarray | None, f: np.ndarray,
         upper: np.ndarray,
     ) -> tuple[int, np.ndarray, int, np.ndarray]:  # fmt: skip
-        """(exit flag, u, iterations, multipliers of every row) of one DAQP solve on
-        (H, f, the rows ``used`` of A; None: all of them), warm started from
-        ``self._sense`` if ``self._warm``. One setup + solve per call: DAQP's own
-        in-place update of A costs more than a fresh setup here."""
-        if used is None or used.all():  # no row switched off: no gathers
+        """(exit flag, u, iterations, active rows) of one DAQP solve on (H, f, the rows
+        ``used`` of A; None: all of them, as they are), warm started if ``self._warm``:
+        the dense route from ``self._sense``, set up afresh on every call (its numbers all
+        change; DAQP's in-place update of A costs more than a setup); the sparse route
+        in compact rows (``daqp_rows``) on a workspace kept while H and A_c hold."""
+        if used is None:  # the dense route: every row as given
             sense = self._sense.copy() if self._warm else np.zeros(upper.size, np.int32)
             u, _, flag, info = daqp.solve(H, f, A, upper, self._blower, sense,
                                           iter_limit=self._iter_limit)  # fmt: skip
-            lam = np.asarray(info["lam"], float)
-            return int(flag), np.asarray(u, float), int(info["iterations"]), lam
-        lam = np.zeros(used.size)
-        if np.any(upper[~used] < 0.0):  # a switched-off row that cannot hold: 0 <= b < 0
-            return -1, np.full(H.shape[0], np.nan), 0, lam
-        sense = self._sense[used] if self._warm else np.zeros(A.shape[0], np.int32)
-        u, _, flag, info = daqp.solve(H, f, A, upper[used], self._blower[used], sense,
-                                      iter_limit=self._iter_limit)  # fmt: skip
-        lam[used] = info["lam"]
-        return int(flag), np.asarray(u, float), int(info["iterations"]), lam
+            active = np.asarray(info["lam"], float) != 0.0
+            return int(flag), np.asarray(u, float), int(info["iterations"]), active
+        active = np.zeros(used.size, bool)
+        if self._off.size and upper[self._off].min() < 0.0:  # a switched-off row: 0 <= b < 0
+            return -1, np.full(H.shape[0], np.nan), 0, active
+        rows, b = self._rows, upper[used]
+        bu, bl = rows.sides(b)
+        if np.any(bl > bu + _DAQP_PRIMAL_TOL):  # two rows of one direction disagree
+            return -1, np.full(H.shape[0], np.nan), 0, active
+        bl = np.minimum(bl, bu)
+        model = self._model
+        if model is None:
+            # H and A_c are factorised once for as long as their numbers hold: a solve
+            # then only updates f and the bounds (12 us against 57 for a fresh setup),
+            # and DAQP keeps its working set from solve to solve (the warm start)
+            model = daqp.Model()
+            model.settings = {"iter_limit": self._iter_limit}
+            flag, _ = model.setup(H, f, rows.A, bu, bl, np.zeros(bu.size, np.int32))
+            if flag < 0:
+                return int(flag), np.full(H.shape[0], np.nan), 0, active
+            self._model = model
+        elif self._warm:
+            model.update(f=f, bupper=bu, blower=bl)
+        else:
+            model.update(f=f, bupper=bu, blower=bl, sense=np.zeros(bu.size, np.int32))
+        u, _, flag, info = model.solve()
+        active[used] = rows.active_rows(np.array(info["lam"], float), b, bu, bl)
+        return int(flag), np.array(u, float), int(info["iterations"]), active
 
     def _fall_back(
         self, q: np.ndarray, b: np.ndarray, flag: int, iterations: int, t0: float

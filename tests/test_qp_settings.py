@@ -215,6 +215,27 @@ def test_warm_start_keeps_the_active_set():
     assert again.ok and again.active.tolist() == [True, False]
 
 
+def test_the_workspace_warm_starts_and_restarts_cold_after_a_refusal():
+    """The sparse route keeps one DAQP workspace: a re-solve starts from the last working
+    set (one iteration), and after an infeasible problem the next one is solved from
+    scratch, right (the same answer as a fresh solver's)."""
+    rng = np.random.default_rng(5)
+    G = rng.normal(size=(8, 8))
+    P = sp.csc_matrix(G @ G.T + np.eye(8))
+    A = sp.csc_matrix(np.vstack([rng.normal(size=(12, 8)), np.eye(8), -np.eye(8)]))
+    q, b = rng.normal(size=8) * 5.0, np.r_[rng.uniform(0.0, 1.0, 12), np.full(16, 0.5)]
+    qp = DaqpQp(P, A)
+    first = qp.solve(q, b)
+    again = qp.solve(q * 1.001, b)
+    assert first.ok and first.iterations > 1 and again.ok and again.iterations <= 1
+    refused = qp.solve(q, np.r_[b[:20], np.full(8, -1.0)])  # x <= 0.5 and x >= 1
+    assert refused.infeasible
+    after = qp.solve(q * 1.001, b)
+    fresh = DaqpQp(P, A).solve(q * 1.001, b)
+    assert after.ok and after.iterations == fresh.iterations
+    np.testing.assert_allclose(after.x, fresh.x, rtol=1e-12, atol=1e-12)
+
+
 def test_condensed_equalities_give_the_sparse_answer():
     """min x0^2 + x1^2 + u^2 with x0 = 1 + u, x1 = x0 + u and x1 <= 0.5."""
     P = sp.csc_matrix(2.0 * np.eye(3))
@@ -299,10 +320,11 @@ def _dense(pattern: sp.csc_matrix, data: np.ndarray) -> np.ndarray:
     return M.toarray()
 
 
-def test_daqp_dense_route_is_the_sparse_route_bit_for_bit():
-    """The lateral MPC hands DAQP its dense H and A (``solve_dense``): the same answers
-    as the sparse route, every float equal, warm starts and the clarabel fallback
-    included; and clarabel behind the same call solves the same problem."""
+def test_daqp_dense_route_is_the_sparse_route():
+    """The lateral MPC hands DAQP its dense H and A (``solve_dense``, every row as
+    given): the same answers as the sparse route (its rows in compact form, a set-up
+    workspace), warm starts and the clarabel fallback included; and clarabel behind the
+    same call solves the same problem."""
     P, A, n_eq, P_data, A_data, q, b = _load("LateralMpc")
     assert n_eq == 0
     sparse = DaqpQp(P, A, settings=TUNED["LateralMpc"]())
@@ -315,10 +337,8 @@ def test_daqp_dense_route_is_the_sparse_route_bit_for_bit():
         A_k = _dense(dense.A_pattern, A_data[k])
         a = sparse.solve(q[k], b[k], P_data=P_data[k], A_data=A_data[k])
         d = dense.solve_dense(H, q[k], A_k, b[k])
-        assert (a.status, a.iterations, a.solver, a.fallback) == (
-            d.status, d.iterations, d.solver, d.fallback
-        ), k  # fmt: skip
-        np.testing.assert_array_equal(a.x, d.x)
+        assert (a.status, a.solver, a.fallback) == (d.status, d.solver, d.fallback), k
+        np.testing.assert_allclose(a.x, d.x, rtol=1e-9, atol=1e-10)
     c = PersistentQp(P, A, settings=default_settings()).solve_dense(H, q[-1], A_k, b[-1])
     np.testing.assert_allclose(c.x, a.x, rtol=1e-6, atol=1e-7)
     # every bound -1 (the steering boxes then contradict each other): DAQP fails, and

@@ -457,17 +457,17 @@ def test_lc_gentle_lane_change_curvature_does_not_bind(lc):
     np.testing.assert_allclose(plan.v, V0, atol=1e-3)
 
 
-def test_lc_more_vehicles_than_rows_rebuilds_and_agrees():
-    planner = LaneChangeSpeedPlanner(dataclasses.replace(PARAMS, lc_max_vehicles=2), EGO)
+def test_lc_many_vehicles_and_then_fewer_agree(lc):
+    """The S_e rows are bounds on s_k from the nearest vehicles: five far ones change
+    nothing, one more alongside blocks, and fewer again leave nothing over."""
     far = OtherVehicles(np.linspace(150.0, 400.0, 5), np.full(5, V0), np.zeros(5))
-    plan = planner.plan(V0, 0.0, PATH_S, STRAIGHT, far)
-    assert plan.ok and planner.capacity >= 5
+    plan = lc.plan(V0, 0.0, PATH_S, STRAIGHT, far)
+    assert plan.ok
     np.testing.assert_allclose(plan.v, V0, atol=1e-3)
     blocked = OtherVehicles(np.r_[far.rel_s, 0.0], np.r_[far.speed, V0], np.zeros(6))
-    assert not planner.plan(V0, 0.0, PATH_S, STRAIGHT, blocked).ok
-    # back to fewer vehicles: unused rows are switched off, nothing is left over
-    assert planner.plan(V0, 0.0, PATH_S, STRAIGHT, _one(80.0, V0)).ok
-    assert planner.plan(V0, 0.0, PATH_S, STRAIGHT).ok
+    assert not lc.plan(V0, 0.0, PATH_S, STRAIGHT, blocked).ok
+    assert lc.plan(V0, 0.0, PATH_S, STRAIGHT, _one(80.0, V0)).ok
+    assert lc.plan(V0, 0.0, PATH_S, STRAIGHT).ok
 
 
 @settings(max_examples=60, deadline=None)
@@ -530,6 +530,46 @@ def test_lc_feasible_plans_meet_every_constraint(lc, v0, a0, ahead, behind, leng
     on_path = v0 * T[1:] <= PATH_S[-1]
     gaps = np.where(ahead[:, None], gap_behind, gap_ahead)
     assert np.all(gaps[:, on_path] >= s_e - tol)
+
+
+def test_lc_blocked_at_the_first_step_by_a_car_alongside(lc):
+    """A car alongside at the ego's speed is within S_e now: blocked; one far ahead or
+    behind, or none, says nothing (False)."""
+    assert lc.blocked_at_first_step(V0, _one(0.0, V0))
+    assert not lc.blocked_at_first_step(V0, _one(80.0, V0))
+    assert not lc.blocked_at_first_step(V0, _one(-60.0, V0))
+    assert not lc.blocked_at_first_step(V0, OtherVehicles.none())
+
+
+def test_lc_blocked_at_the_first_step_is_the_edge_of_the_ego_s_reach(lc):
+    """A car ahead at the ego's speed: the ego stays behind it with s_1 <= rel_s - L/2 -
+    l_f - S_e - v0 dt, which braking at the QP's -a_min lowers by a_min dt^2 / 2. Just
+    beyond that the check says blocked, just inside it does not (and the QP agrees)."""
+    dt, a_min = PARAMS.dt, A_MIN_LC
+    edge = VEH.length / 2 + VEH.cg_to_front + TH * V0 + D0 + 0.5 * a_min * dt * dt
+    assert not lc.blocked_at_first_step(V0, _one(edge + 0.01, V0))
+    assert lc.blocked_at_first_step(V0, _one(edge - 0.01, V0))
+    assert not lc.plan(V0, 0.0, PATH_S, STRAIGHT, _one(edge - 0.01, V0)).ok
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    v0=st.floats(0.0, 33.0),
+    a0=st.floats(-4.0, 3.0),
+    cars=st.lists(
+        st.tuples(st.floats(-60.0, 60.0), st.floats(0.0, 35.0), st.floats(-4.0, 2.0)),
+        min_size=1, max_size=3,
+    ),  # fmt: skip
+    v_max=st.floats(5.0, 40.0),
+)
+def test_lc_blocked_at_the_first_step_implies_no_plan(lc, v0, a0, cars, v_max):
+    """The check is a necessary condition only: whenever it says blocked, the QP on a
+    path (straight or curved) is infeasible."""
+    rel, speed, accel = (np.array(c, float) for c in zip(*cars, strict=True))
+    others = OtherVehicles(rel, speed, accel)
+    if lc.blocked_at_first_step(v0, others, v_max):
+        for kappa in (STRAIGHT, np.full_like(PATH_S, 0.01)):
+            assert not lc.plan(v0, a0, PATH_S, kappa, others, v_max).ok
 
 
 @pytest.mark.parametrize(

@@ -13,7 +13,6 @@ import scipy.sparse as sp
 
 from sumo_apf.config import SpeedPlanParams
 from sumo_apf.planning.speed_qp import (
-    OFF_ROW_B,
     Horizon,
     SpeedPlan,
     SpeedPlanEgo,
@@ -32,6 +31,11 @@ _MIN_CURVATURE = 1e-9  # [1/m] floor of |kappa| in eq 16 (a straight line: no bo
 _SLIP_TOLERANCE = 1e-3  # [m/s] a planned speed this far above eq 16 is a violation
 _NOMINAL_MIN_SPEED = 0.1  # [m/s] speed floor when timing the nominal profile (no 1/0)
 _ON_PATH = 1e-9  # [m] a nominal position this far past the path's end is still on it
+# [m] how far outside its reach the first step's safe interval must lie for
+# blocked_at_first_step: far beyond the solvers' tolerances, so it never contradicts them
+_CLEARLY = 1e-3
+# [m] b of an S_e row with no vehicle or off its steps: beyond any 5 s of driving
+_FAR = 1e4
 
 
 @dataclass(frozen=True)
@@ -94,12 +98,7 @@ class LaneChangeSpeedPlanner:
         self.v_min = params.lc_min_speed  # [m/s]
         self._z = Horizon(self.n, self.n)
         self._A_d, _ = double_integrator(self.dt)
-        self._build(max(int(params.lc_max_vehicles), 1))
-
-    def _build(self, capacity: int) -> None:
-        """The QP with safety rows for ``capacity`` vehicles (rebuilt when outgrown)."""
-        n, p, z = self.n, self.params, self._z
-        self.capacity = capacity
+        n, p, z = self.n, params, self._z
         # cost: omega_v on each v_k, the jerk block on a (a_{-1} enters through q)
         p_diag = np.tile([0.0, 2.0 * p.lc_weight_speed], n)
         diff = first_difference(n)
@@ -107,16 +106,16 @@ class LaneChangeSpeedPlanner:
             [sp.diags(p_diag), 2.0 * p.lc_weight_jerk * (diff.T @ diff)], format="csc"
         )
         rows = self._rows = double_integrator_rows(z, self.dt)
-        # vehicle j, step k: row j N + k, one entry on s_k (+1 behind, -1 ahead, 0 unused)
-        rows.below("safety", z.rows(sp.kron(np.ones((capacity, 1)), z.states([1.0, 0.0]))))
+        # eqs 18-19 of every vehicle at step k are bounds on s_k: the nearest one the ego
+        # stays behind (s_k <= b) and the nearest it stays ahead of (-s_k <= b); the
+        # matrix never changes, only b (_FAR: no vehicle, or a step without the rows)
+        s_k = z.states([1.0, 0.0])
+        rows.below("behind", z.rows(s_k))
+        rows.below("ahead", z.rows(-s_k))
         # infeasible is this QP's routine "not now": DAQP's certificate stands (it agrees
         # with clarabel's on every recorded refusal, tests/test_qp_settings.py)
         self._qp = make_qp(self.solver, P, rows.matrix(), rows.n_eq, solver_settings(),
                            trust_infeasible=True)  # fmt: skip
-        pattern = self._qp.A_pattern
-        self._A_data = pattern.data.copy()
-        j, k = np.meshgrid(np.arange(capacity), np.arange(n), indexing="ij")
-        self._pos_safe = rows.entry_positions(pattern, "safety", j * n + k, 2 * k)
 
         self._q = np.zeros(z.size)
         self._b = np.zeros(rows.m)
@@ -166,11 +165,42 @@ class LaneChangeSpeedPlanner:
         bad_path = path_s.size < 1 or kappa.shape != path_s.shape or np.any(np.diff(path_s) < 0)
         if bad_path or len(sizes) != 1:
             return failed_plan(self.t, "BadShape", 0.0)
-        if veh.rel_s.size > self.capacity:
-            self._build(max(2 * self.capacity, veh.rel_s.size))
         v0 = max(float(v0), 0.0)
         a0 = min(max(float(a0), self.a_min), self.a_max)
         return self._solve(v0, a0, path_s, kappa, veh, cap, enter_s, gap, v_target)
+
+    def blocked_at_first_step(
+        self,
+        v0: float,
+        others: OtherVehicles,
+        v_max: float | None = None,
+        gap: tuple[float, float] | None = None,
+    ) -> bool:
+        """Whether no plan on any path can keep S_e from ``others`` at the first step
+        (where the safety rows always hold, ``enter_s`` = 0): its position lies between
+        braking and speeding up as hard as the QP's rows allow, and a vehicle alongside
+        asks for one outside that. True means ``plan`` is infeasible on every path, so a
+        try can skip its path (most failed tries while following fail here: a car within
+        S_e in the target lane); False says nothing. Bad input: False (``plan`` reports it).
+        """
+        try:
+            veh = _vehicles(others, self.ego.length)
+            cap = min(self.params.max_speed if v_max is None else float(v_max),
+                      self.params.max_speed)  # fmt: skip
+        except (TypeError, ValueError):
+            return False
+        if veh.rel_s.size == 0 or not finite(v0, cap, veh.rel_s, veh.speed, veh.accel,
+                                             veh.length):  # fmt: skip
+            return False
+        v0, dt = max(float(v0), 0.0), self.dt
+        v_cap = max(cap, v0 + self.a_min * dt)  # as _solve's v_max row at step 1
+        a_lo = max(self.a_min, (self.v_min - v0) / dt)
+        a_hi = min(self.a_max, (v_cap - v0) / dt)
+        if a_lo > a_hi:
+            return False  # the rows conflict on their own: plan says why
+        s_lo, s_hi = v0 * dt + 0.5 * a_lo * dt * dt, v0 * dt + 0.5 * a_hi * dt * dt
+        lo, hi = self._safe_interval(v0, veh, self.t[1:2], *self._gap(gap))
+        return bool(lo[0] > min(hi[0], s_hi) + _CLEARLY or hi[0] < s_lo - _CLEARLY)
 
     # ---------------------------------------------------------------- internals
 
@@ -208,16 +238,15 @@ class LaneChangeSpeedPlanner:
         safe = active & (s_bar >= enter_s - _ON_PATH)
         if enter_s <= 0.0:
             safe[0] = True
-        ego = self.ego
-        t_h, d_0 = gap if gap is not None else (ego.time_headway, ego.standstill_distance)
-        A_data, b[rows["safety"]] = self._safety(v0, veh, safe, t_h, d_0)
-        return self._refine_slip(q, b, A_data, v0, path_s, kappa, s_bar, active, v_cap)
+        lo, hi = self._safe_interval(v0, veh, tk, *self._gap(gap))
+        b[rows["behind"]] = np.where(safe, np.minimum(hi, _FAR), _FAR)
+        b[rows["ahead"]] = np.where(safe, np.minimum(-lo, _FAR), _FAR)
+        return self._refine_slip(q, b, v0, path_s, kappa, s_bar, active, v_cap)
 
     def _refine_slip(
         self,
         q: np.ndarray,
         b: np.ndarray,
-        A_data: np.ndarray,
         v0: float,
         path_s: np.ndarray,
         kappa: np.ndarray,
@@ -235,7 +264,7 @@ class LaneChangeSpeedPlanner:
             k_max = _max_abs_on_windows(path_s, kappa, s_bar - half, s_bar + half)
             v_slip = np.sqrt(mu_g / np.maximum(k_max, _MIN_CURVATURE))
             b[self._rows["v_max"]] = np.where(active, np.minimum(v_cap, v_slip), v_cap)
-            res = self._qp.solve(q, b, A_data=A_data)
+            res = self._qp.solve(q, b)
             total += res.solve_time
             fell_back |= res.fallback
             self.qp_fallbacks += res.fallback
@@ -250,33 +279,37 @@ class LaneChangeSpeedPlanner:
             s_bar = s_sol[1:]
         return failed_plan(t, "SlipBound", total, fell_back)
 
-    def _safety(
-        self, v0: float, veh: _Vehicles, active: np.ndarray, t_h: float, d_0: float
+    def _gap(self, gap: tuple[float, float] | None) -> tuple[float, float]:
+        """(t_h [s], d_0 [m]) of S_e: ``gap``, or eq 10's."""
+        return gap if gap is not None else (self.ego.time_headway, self.ego.standstill_distance)
+
+    def _bounds(
+        self, v0: float, veh: _Vehicles, t: np.ndarray, t_h: float, d_0: float
     ) -> tuple[np.ndarray, np.ndarray]:
-        """(A data, b of the safety rows) for these vehicles (eqs 18-19, linearised) at the
-        steps ``active``, with S_e from the time headway t_h [s] and standstill d_0 [m]."""
+        """(m, len(t)) bounds of eqs 18-19 at the times t [s]: s(t) <= the first for a
+        vehicle the ego stays behind, -s(t) <= the second for one it passes, with S_e from
+        the time headway t_h [s] and standstill d_0 [m]."""
         ego, behind = self.ego, veh.behind
         # [m] S_e = S_d (eq 10) of whoever follows: the ego behind a vehicle ahead, the
         # other vehicle behind the ego (a parked car behind needs no 30 m gap).
         follower_speed = np.where(behind, v0, np.maximum(veh.speed, 0.0))[:, None]
         s_e = t_h * follower_speed + d_0
-        disp, _ = predict_constant_accel(veh.speed, veh.accel, self.t[1:])
+        disp, _ = predict_constant_accel(veh.speed, veh.accel, t)
         s_i = veh.rel_s[:, None] + disp  # [m] (m, N) other's centre, from the ego's start
         half = 0.5 * veh.length[:, None]
         bound_behind = s_i - half - ego.cg_to_front - s_e  # s_e(k) <= this
         bound_ahead = -(s_i + half + ego.cg_to_rear + s_e)  # -s_e(k) <= this
-        sign = np.where(behind, 1.0, -1.0)[:, None] * active[None, :]
-        rows_b = np.where(behind[:, None], bound_behind, bound_ahead)
-        rows_b = np.where(active[None, :], rows_b, OFF_ROW_B)
+        return bound_behind, bound_ahead
 
-        coef = np.zeros((self.capacity, self.n))
-        b_safe = np.full((self.capacity, self.n), OFF_ROW_B)
-        m = veh.rel_s.size
-        coef[:m] = sign
-        b_safe[:m] = rows_b
-        A_data = self._A_data.copy()
-        A_data[self._pos_safe.ravel()] = coef.ravel()
-        return A_data, b_safe.ravel()
+    def _safe_interval(
+        self, v0: float, veh: _Vehicles, t: np.ndarray, t_h: float, d_0: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(lowest, highest) ego position [m] at the times t [s] that eqs 18-19 allow."""
+        bound_behind, bound_ahead = self._bounds(v0, veh, t, t_h, d_0)
+        behind = veh.behind[:, None]
+        hi = np.min(np.where(behind, bound_behind, np.inf), axis=0, initial=np.inf)
+        lo = np.max(np.where(behind, -np.inf, -bound_ahead), axis=0, initial=-np.inf)
+        return lo, hi
 
     def _unpack(self, res: QpResult, v0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(s [m], v [m/s], a [m/s^2]) of a solution, with s_0 = 0 and v_0 = v0."""

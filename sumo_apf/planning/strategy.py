@@ -220,6 +220,8 @@ class ApfPlanner:
         lanes = self._candidate_lanes(ego, traffic, leader) if trying else []
         if trying:
             for target_lane in lanes:
+                if not is_wall(leader.id) and self._blocked_now(ego, traffic, target_lane):
+                    continue
                 with clock.section("path"):
                     path = self._lane_change_path(ego, traffic, leader, target_lane)
                 if path is None:
@@ -372,6 +374,31 @@ class ApfPlanner:
         inside = self.road.touches(path.s, path.d, lane) & (path.s >= s)
         return float(path.s[int(np.argmax(inside))] - s) if inside.any() else 0.0
 
+    def _others_in(
+        self, ego, traffic: Neighbours, lane: int, let_pass: tuple = ()
+    ) -> tuple[np.ndarray, OtherVehicles]:
+        """(which of the traffic, as the lane-change QP sees them) the vehicles in ``lane``
+        the change keeps S_e from: the ego stays behind those ahead and ``let_pass``."""
+        sel = self._in_lane(traffic, lane)
+        rel_s = traffic.s[sel] - ego.s
+        behind = rel_s >= 0.0
+        if let_pass:
+            ids = [v for v, keep in zip(traffic.ids, sel, strict=True) if keep]
+            behind |= np.array([v in let_pass for v in ids], dtype=bool)
+        predicted = self.predicted is not None
+        accel = self._predicted_accel(traffic.accel[sel]) if predicted else traffic.accel[sel]
+        return sel, OtherVehicles(
+            rel_s, traffic.speed[sel], accel, traffic.length[sel], behind, predicted
+        )
+
+    def _blocked_now(self, ego, traffic: Neighbours, lane: int) -> bool:
+        """Whether a change into ``lane`` around a car is refused whatever its path: a
+        vehicle there is within S_e now and out of the first step's reach (``plan``'s
+        speed QP on any path would be infeasible; the path, 0.8-2.4 ms, is not planned)."""
+        _, others = self._others_in(ego, traffic, lane)
+        v_max = self.road.speed.desired(ego.s, lane, self.cfg.ego.desired_speed)
+        return self.lane_change_speed.blocked_at_first_step(ego.speed, others, v_max)
+
     def _change_speed(
         self, ego, traffic, path: GdmPath, target_lane: int, let_pass: tuple = (),
         enter: float = 0.0, merge: bool = False, start_speed: float | None = None,
@@ -379,15 +406,8 @@ class ApfPlanner:
         """Eq 17's plan on ``path``; its cost holds to ``start_speed`` [m/s] (the speed the
         committed change began at; None: the ego's, at the first plan), a forced merge
         to the flow's median speed instead."""
-        sel = self._in_lane(traffic, target_lane)
-        rel_s = traffic.s[sel] - ego.s
-        ids = [v for v, keep in zip(traffic.ids, sel, strict=True) if keep]
-        behind = (rel_s >= 0.0) | np.array([v in let_pass for v in ids], dtype=bool)
-        predicted = self.predicted is not None
-        accel = self._predicted_accel(traffic.accel[sel]) if predicted else traffic.accel[sel]
-        others = OtherVehicles(
-            rel_s, traffic.speed[sel], accel, traffic.length[sel], behind, predicted
-        )
+        sel, others = self._others_in(ego, traffic, target_lane, let_pass)
+        rel_s, behind = others.rel_s, others.stay_behind
         # The safety constraints hold while the change lasts (the paper's N_p = S_p / v):
         # up to where the path reaches the target centre, not along its settling tail.
         end = max(self._arrival(ego, path, target_lane) + 1, 2)
