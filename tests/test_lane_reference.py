@@ -78,3 +78,36 @@ def test_off_the_lattice_the_reference_is_computed_from_scratch() -> None:
     ref = road.lane_reference(s, 20.0, 0)
     expected = road.reference(s, road.centre(s, 0), 20.0, 0)
     np.testing.assert_array_equal(ref.curvature, expected.curvature)
+
+
+class _Path:
+    """A lane change's path as the planners hand it on: s, d [m]."""
+
+    def __init__(self, s0: float, s1: float) -> None:
+        self.s = np.linspace(s0, s1, 81)
+        u = (self.s - s0) / (s1 - s0)
+        self.d = WIDTH * (10 * u**3 - 15 * u**4 + 6 * u**5)  # lane 0 -> lane 1, smooth
+
+
+@pytest.mark.parametrize("s_ego", [150.0, 171.3, 240.2, 262.0])
+def test_the_path_reference_is_the_plan_from_scratch(s_ego: float) -> None:
+    """A committed change's plans, the ego moving along (and past the end of) its path:
+    each one the same as computed from scratch on the inner points, from the geometry
+    computed at the path's first plan."""
+    road, path = _road(), _Path(150.0, 230.0)
+    road.path_reference(road.lattice(150.0, 150.0), path, 20.0, 1, "change", "car", None, 1)
+    s = road.lattice(s_ego, 150.0)
+    v = np.linspace(20.0, 25.0, s.size)
+    fast = road.path_reference(s, path, v, 1, "change", "car", None, 1)
+    d = np.where(s <= path.s[-1], np.interp(s, path.s, path.d), road.centre(s, 1))
+    slow = road.reference(s, d, v, 1, "change", "car", None, 1)
+    inner = slice(2, -2)
+    for name in ("s", "d", "x", "y"):
+        np.testing.assert_array_equal(getattr(fast, name), getattr(slow, name))
+    for name in ("yaw", "curvature", "speed"):
+        np.testing.assert_array_equal(getattr(fast, name)[inner], getattr(slow, name)[inner])
+    assert (fast.mode, fast.target_id, fast.target_lane) == ("change", "car", 1)
+    assert -math.pi <= fast.yaw[0] < math.pi
+    # past the path's end the reference is lane 1's centre, a circle of radius R - WIDTH
+    after = s[inner] > path.s[-1] + 2.0
+    np.testing.assert_allclose(fast.curvature[inner][after], 1.0 / (R - WIDTH), rtol=2e-4)

@@ -283,32 +283,26 @@ class LaneChangeSpeedPlanner:
         """(t_h [s], d_0 [m]) of S_e: ``gap``, or eq 10's."""
         return gap if gap is not None else (self.ego.time_headway, self.ego.standstill_distance)
 
-    def _bounds(
-        self, v0: float, veh: _Vehicles, t: np.ndarray, t_h: float, d_0: float
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """(m, len(t)) bounds of eqs 18-19 at the times t [s]: s(t) <= the first for a
-        vehicle the ego stays behind, -s(t) <= the second for one it passes, with S_e from
-        the time headway t_h [s] and standstill d_0 [m]."""
-        ego, behind = self.ego, veh.behind
-        # [m] S_e = S_d (eq 10) of whoever follows: the ego behind a vehicle ahead, the
-        # other vehicle behind the ego (a parked car behind needs no 30 m gap).
-        follower_speed = np.where(behind, v0, np.maximum(veh.speed, 0.0))[:, None]
-        s_e = t_h * follower_speed + d_0
-        disp, _ = predict_constant_accel(veh.speed, veh.accel, t)
-        s_i = veh.rel_s[:, None] + disp  # [m] (m, N) other's centre, from the ego's start
-        half = 0.5 * veh.length[:, None]
-        bound_behind = s_i - half - ego.cg_to_front - s_e  # s_e(k) <= this
-        bound_ahead = -(s_i + half + ego.cg_to_rear + s_e)  # -s_e(k) <= this
-        return bound_behind, bound_ahead
-
     def _safe_interval(
         self, v0: float, veh: _Vehicles, t: np.ndarray, t_h: float, d_0: float
     ) -> tuple[np.ndarray, np.ndarray]:
-        """(lowest, highest) ego position [m] at the times t [s] that eqs 18-19 allow."""
-        bound_behind, bound_ahead = self._bounds(v0, veh, t, t_h, d_0)
-        behind = veh.behind[:, None]
-        hi = np.min(np.where(behind, bound_behind, np.inf), axis=0, initial=np.inf)
-        lo = np.max(np.where(behind, -np.inf, -bound_ahead), axis=0, initial=-np.inf)
+        """(lowest, highest) ego position [m] at the times t [s] that eqs 18-19 allow,
+        with S_e from the time headway t_h [s] and standstill d_0 [m]: behind the nearest
+        vehicle it stays behind, ahead of the nearest it passes (+-inf: none)."""
+        ego, behind = self.ego, veh.behind
+        disp, _ = predict_constant_accel(veh.speed, veh.accel, t)
+        s_i = veh.rel_s[:, None] + disp  # [m] (m, N) other's centre, from the ego's start
+        hi, lo = np.full(t.size, np.inf), np.full(t.size, -np.inf)
+        # [m] S_e = S_d (eq 10) of whoever follows: the ego behind a vehicle ahead, the
+        # other vehicle behind the ego (a parked car behind needs no 30 m gap)
+        if behind.any():
+            reach = 0.5 * veh.length[behind] + ego.cg_to_front + (t_h * v0 + d_0)
+            hi = np.min(s_i[behind] - reach[:, None], axis=0)
+        passed = ~behind
+        if passed.any():
+            s_e = t_h * np.maximum(veh.speed[passed], 0.0) + d_0
+            reach = 0.5 * veh.length[passed] + ego.cg_to_rear + s_e
+            lo = np.max(s_i[passed] + reach[:, None], axis=0)
         return lo, hi
 
     def _unpack(self, res: QpResult, v0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -49,6 +49,26 @@ def anti_slip_speed(curvature: np.ndarray, friction: float) -> np.ndarray:
     return np.sqrt(friction * GRAVITY / np.maximum(np.abs(curvature), _MIN_CURVATURE))
 
 
+def _lattice_index(s: np.ndarray) -> int | None:
+    """Index of s[0] on the lattice (points k ``SPACING``) if s runs along it, else None."""
+    first = round(float(s[0]) / SPACING)
+    on_lattice = s.size >= 2 and s[0] == first * SPACING and s[1] - s[0] == SPACING
+    return first if on_lattice else None
+
+
+def _sliced(
+    geometry: _LaneGeometry, k: slice, s: np.ndarray, v: np.ndarray, mode: str,
+    target_id: str, info: PlanInfo | None, target_lane: int,
+) -> ReferenceTrajectory:  # fmt: skip
+    """The reference on ``geometry``'s samples k (views), with speeds v [m/s]."""
+    yaw = geometry.yaw[k]
+    turns = math.floor((yaw[0] + math.pi) / _TWO_PI)  # the first heading in [-pi, pi)
+    return ReferenceTrajectory(
+        s, geometry.d[k], geometry.x[k], geometry.y[k], yaw - turns * _TWO_PI if turns else yaw,
+        geometry.curvature[k], v, mode, target_id, info or PlanInfo(), target_lane,
+    )  # fmt: skip
+
+
 class PlanningRoad:
     """The road as the planners ask about it (lanes along s, speed cap, reference)."""
 
@@ -61,6 +81,7 @@ class PlanningRoad:
         self.speed = RoadSpeed(line, layout, params, vehicle)
         self._lattice_size = math.floor(line.length / SPACING) + 1  # points k SPACING <= length
         self._lanes: dict[int, _LaneGeometry] = {}  # lane -> its centre on the lattice
+        self._path: tuple | None = None  # (path, lane, first, end, geometry): path_reference
 
     # -- lane geometry ------------------------------------------------------------------
 
@@ -141,20 +162,57 @@ class PlanningRoad:
         goes through ``reference``). On the lattice's inner points the same floats as
         ``reference``; at the plan's two ends its differences are central too, as they
         are inside."""
-        first = round(float(s[0]) / SPACING)
-        if s.size < 2 or s[0] != first * SPACING or s[1] - s[0] != SPACING:
+        first = _lattice_index(s)
+        if first is None:
             return self.reference(s, self.centre(s, lane), v, lane, mode, target_id, info)
         geometry = self._lanes.get(lane)
         if geometry is None:
             geometry = self._lanes[lane] = self._lane_geometry(lane)
         k = slice(first, first + s.size)
-        yaw = geometry.yaw[k]
-        turns = math.floor((yaw[0] + math.pi) / _TWO_PI)  # the first heading in [-pi, pi)
         v = np.minimum(v, geometry.limit[k])
-        return ReferenceTrajectory(
-            s, geometry.d[k], geometry.x[k], geometry.y[k], yaw - turns * _TWO_PI if turns else yaw,
-            geometry.curvature[k], v, mode, target_id, info or PlanInfo(),
-        )  # fmt: skip
+        return _sliced(geometry, k, s, v, mode, target_id, info, -1)
+
+    def path_reference(
+        self,
+        s: np.ndarray,
+        path,
+        v: np.ndarray | float,
+        lane: int,
+        mode: str = "keep",
+        target_id: str = "",
+        info: PlanInfo | None = None,
+        target_lane: int = -1,
+        cap: RoadSpeed | None = None,
+    ) -> ReferenceTrajectory:
+        """``reference`` of a plan on ``path`` (its s, d [m]; past its end the centre of
+        ``lane``), read from the path's geometry on the lattice from this plan to where
+        the path ends, computed at the path's first use: the plans of a committed change
+        (every plan re-plans its speeds, not its path) and of its settling tail then
+        cost slices, as ``lane_reference`` (on the inner points the same floats; a
+        change plan's reference was 0.1-0.2 ms). ``s`` from ``lattice``."""
+        first = _lattice_index(s)
+        if first is None:
+            d = np.where(s <= path.s[-1], np.interp(s, path.s, path.d), self.centre(s, lane))
+            return self.reference(s, d, v, lane, mode, target_id, info, target_lane, cap)
+        cached = self._path
+        end = first + s.size
+        if (cached is None or cached[0] is not path or cached[1] != lane
+                or not cached[2] <= first < end <= cached[3]):  # fmt: skip
+            last = max(end, min(math.ceil(path.s[-1] / SPACING) + s.size, self._lattice_size))
+            at = np.arange(first, last) * SPACING
+            d = np.where(at <= path.s[-1], np.interp(at, path.s, path.d), self.centre(at, lane))
+            ref = ReferenceTrajectory.from_frenet(self.line, at, d, 0.0)
+            limit = anti_slip_speed(ref.curvature, self.vehicle.friction)
+            geometry = _LaneGeometry(ref.d, ref.x, ref.y, ref.yaw, ref.curvature, limit)
+            for field in dataclasses.fields(geometry):  # every plan's reference views it
+                getattr(geometry, field.name).flags.writeable = False
+            cached = self._path = (path, lane, first, last, geometry)
+        _, _, start, _, geometry = cached
+        k = slice(first - start, end - start)
+        road = self.speed if cap is None else cap
+        limit = np.minimum(geometry.limit[k], road.cap(s, lane))
+        v = np.minimum(np.broadcast_to(np.asarray(v, float), s.shape), limit)
+        return _sliced(geometry, k, s, v, mode, target_id, info, target_lane)
 
     def _lane_geometry(self, lane: int) -> _LaneGeometry:
         """``lane``'s centre on the whole lattice, speeds = eq 16 and the road's cap there

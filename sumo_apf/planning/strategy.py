@@ -27,6 +27,7 @@ QPs predict the others with the mode's accelerations (``sumo_apf.prediction``).
 
 from __future__ import annotations
 
+import bisect
 import dataclasses
 import math
 from dataclasses import dataclass
@@ -107,6 +108,7 @@ class ApfPlanner:
         self.clock = StageClock(*PLAN_STAGES)  # [s] wall time of its path and speed parts
         self.predicted: PredictedTraffic | None = None  # this cycle's; None: "none"
         self._path_curvature: tuple[GdmPath, np.ndarray] | None = None  # (_curvature_of)
+        self._path_arrivals: tuple | None = None  # (_arrival)
         self._reach: tuple[Neighbours, np.ndarray] | None = None  # (_reaches_into)
         self._standing_since: float | None = None  # [s] a committed change stands (_stands)
 
@@ -442,10 +444,16 @@ class ApfPlanner:
     def _arrival(self, ego, path: GdmPath, target_lane: int) -> int:
         """Index of the path's first point ahead at the target centre (within
         ``strategy.change_done_tolerance``: the change is done there); its last if none."""
-        target_d = self.road.centre(path.s, target_lane)
-        arrived = np.abs(path.d - target_d) < self.cfg.strategy.change_done_tolerance
-        arrived &= path.s > ego.s
-        return int(np.argmax(arrived)) if arrived.any() else len(path.s) - 1
+        cached = self._path_arrivals
+        if cached is None or cached[0] is not path or cached[1] != target_lane:
+            target_d = self.road.centre(path.s, target_lane)
+            at = np.abs(path.d - target_d) < self.cfg.strategy.change_done_tolerance
+            # the same in every cycle of a committed change: kept as lists to bisect
+            cached = (path, target_lane, path.s.tolist(), np.flatnonzero(at).tolist())
+            self._path_arrivals = cached
+        _, _, path_s, at = cached
+        j = bisect.bisect_left(at, bisect.bisect_right(path_s, ego.s))  # first ahead
+        return at[j] if j < len(at) else len(path_s) - 1
 
     def _done_before_a_stop(
         self, ego, traffic: Neighbours, path: GdmPath, arrival: int, lane: int
@@ -656,10 +664,9 @@ class ApfPlanner:
         v = speed_along(s, ego.s, ego.speed, speed, self.cfg.fallback.brake_decel)
         if path is None and mode != "change":  # on the lane's centre
             return self.road.lane_reference(s, v, lane, mode, target_id, info)
-        d = self.road.centre(s, lane)
-        if path is not None:
-            on_path = s <= path.s[-1]
-            d = np.where(on_path, np.interp(s, path.s, path.d), d)
         target_lane = lane if mode == "change" else -1
         cap = self.road_limit if mode == "change" and is_wall(target_id) else None
-        return self.road.reference(s, d, v, lane, mode, target_id, info, target_lane, cap)
+        if path is None:  # a change whose path was dropped: the lane's centre
+            d = self.road.centre(s, lane)
+            return self.road.reference(s, d, v, lane, mode, target_id, info, target_lane, cap)
+        return self.road.path_reference(s, path, v, lane, mode, target_id, info, target_lane, cap)
