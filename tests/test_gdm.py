@@ -408,3 +408,28 @@ def test_uniform_until_bounds_a_stretch_of_the_same_field(s, d, speed, o_s, frac
         here, there = f.gradient_hessian_at(s, d), f.gradient_hessian_at(later, d)
         centre = any(d in sec.centres for sec in VARYING.sections)
         assert there[:2] == here[:2] and (centre or there[2] == here[2])
+
+
+def test_keep_clear_holds_each_passed_obstacle_on_its_side():
+    """The raw path passes one car on its left and one on its right: the bounds keep the
+    ego's footprint lateral_clearance from each (widened by a grid step in s); a car
+    behind the ego and one the raw path never reached leave the bounds as they were."""
+    p, veh = ApfParams(), VehicleParams()
+    s = np.arange(0.0, 200.0, p.path_spacing)
+    raw = Descent(np.array([0.0, 60.0, 120.0]), np.array([0.0, 3.5, 0.0]), True, 2)
+    cars = (
+        Obstacle(40.0, 0.0, 4.5, 1.8),  # raw d at 40 m is 2.33: passed on its left
+        Obstacle(60.0, 7.0, 12.0, 2.5),  # a truck, raw d 3.5 < 7: passed on its right
+        Obstacle(-20.0, 3.5, 4.5, 1.8),  # behind the ego
+        Obstacle(150.0, 0.0, 4.5, 1.8),  # beyond the raw path's end
+    )
+    lo, hi = np.full(s.size, -5.0), np.full(s.size, 12.0)
+    gdm.keep_clear(s, raw, cars, veh, p, lo, hi)
+    for o, side in ((cars[0], 1), (cars[1], -1)):
+        near = np.abs(s - o.s) <= 0.5 * (o.length + veh.length) + p.path_spacing
+        gap = 0.5 * (o.width + veh.width) + p.lateral_clearance
+        bound = lo if side > 0 else hi
+        np.testing.assert_array_equal(bound[near], o.d + side * gap)
+    untouched = np.abs(s - 40.0) > 0.5 * (4.5 + veh.length) + p.path_spacing
+    assert np.all(lo[untouched] == -5.0)
+    assert np.all(hi[np.abs(s - 60.0) > 0.5 * (12.0 + veh.length) + p.path_spacing] == 12.0)

@@ -322,6 +322,7 @@ class StandardPlanner:
         self.speed_planner = OptimalVelocityPlanner(self.params, cfg.qp.solver)
         self.smoother = ReplannedSmoother(cfg.apf, self.params.path_length + cfg.apf.settle_length)
         self.last: StandardPlan | None = None
+        self._obstacle_arrays: tuple | None = None  # (obstacles, their arrays): _arrays
         self.clock = StageClock(*PLAN_STAGES)  # [s] wall time of its path and speed parts
 
     # -- helpers ------------------------------------------------------------------------
@@ -340,22 +341,28 @@ class StandardPlanner:
             for i in sel
         )  # fmt: skip
 
+    def _arrays(self, obstacles: tuple[Obstacle, ...]) -> tuple[np.ndarray, ...]:
+        """(s, d, length, width) [m] of the obstacles as arrays, gathered once a plan."""
+        if self._obstacle_arrays is None or self._obstacle_arrays[0] is not obstacles:
+            columns = zip(*((o.s, o.d, o.length, o.width) for o in obstacles), strict=True)
+            self._obstacle_arrays = (obstacles, tuple(np.array(c, float) for c in columns))
+        return self._obstacle_arrays[1]
+
     def free_length(self, s0: float, lane: int, obstacles: tuple[Obstacle, ...]) -> float:
         """[m] how far ahead of s0 the centre of ``lane`` stays at the field's floor P_s,
         capped at ``path_length`` (the entry into the first repulsion contour G = 2 P_t)."""
         p = self.cfg.apf
-        reach = math.log(1.0 / (2.0 * p.repulsion_threshold))  # c1 ds^2 + c2 dd^2 on G = 2 P_t
         free = self.params.path_length
-        for o in obstacles:
-            c = float(self.road.centre(o.s, lane)[0])
-            rest = reach - p.repulsion_d * (c - o.d) ** 2
-            if rest <= 0.0:
-                continue
-            half = math.sqrt(rest / p.repulsion_s)
-            if o.s + half <= s0:
-                continue  # the contour is behind
-            free = min(free, max(o.s - half - s0, 0.0))
-        return free
+        if not obstacles:
+            return free
+        o_s, o_d, _, _ = self._arrays(obstacles)
+        reach = math.log(1.0 / (2.0 * p.repulsion_threshold))  # c1 ds^2 + c2 dd^2 on G = 2 P_t
+        rest = reach - p.repulsion_d * (self.road.centre(o_s, lane) - o_d) ** 2
+        half = np.sqrt(np.maximum(rest, 0.0) / p.repulsion_s)
+        ahead = (rest > 0.0) & (o_s + half > s0)  # a contour on the lane, not behind
+        if not ahead.any():
+            return free
+        return min(free, max(float(np.min(o_s[ahead] - half[ahead])) - s0, 0.0))
 
     def target_lane(self, ego: EgoObservation, obstacles: tuple[Obstacle, ...]) -> int:
         """The lane with the lowest potential ahead (longest free length; see module)."""
@@ -424,10 +431,12 @@ class StandardPlanner:
         first = math.inf
         ahead = s >= ego.s
         s, d = s[ahead], d[ahead]
-        for o in obstacles:
-            hit = (np.abs(s - o.s) <= 0.5 * (o.length + veh.length)) & (
-                np.abs(d - o.d) <= 0.5 * (o.width + veh.width)
-            )
-            if np.any(hit):
-                first = min(first, float(s[np.argmax(hit)]) - ego.s)
+        if obstacles and s.size:
+            o_s, o_d, o_l, o_w = self._arrays(obstacles)
+            hit = (np.abs(s - o_s[:, None]) <= 0.5 * (o_l[:, None] + veh.length)) & (
+                np.abs(d - o_d[:, None]) <= 0.5 * (o_w[:, None] + veh.width)
+            )  # (obstacle, sample)
+            hits = hit.any(axis=1)
+            if hits.any():
+                first = float(np.min(s[np.argmax(hit[hits], axis=1)])) - ego.s
         return first - self.cfg.apf.standstill_distance

@@ -285,19 +285,24 @@ def keep_clear(s, raw: Descent, obstacles, vehicle: VehicleParams, p: ApfParams,
                lo: np.ndarray, hi: np.ndarray) -> None:  # fmt: skip
     """Tighten the bounds ``lo``/``hi`` on d(s) in place so the ego's footprint keeps
     ``p.lateral_clearance`` to every obstacle the raw path passes, on the side it passes."""
-    h = p.path_spacing
-    for o in obstacles:
-        if raw.s[-1] < o.s or o.s + 0.5 * o.length < s[0]:
-            continue  # the raw path never reached it, or it is behind the ego: no side
-        side = float(np.interp(o.s, raw.s, raw.d)) - o.d
-        # Overlap in s, widened by one grid step so that the samples on both sides of
-        # the overlap's ends are held (a linear interpolation between them then is too).
-        near = np.abs(s - o.s) <= 0.5 * (o.length + vehicle.length) + h
-        gap = 0.5 * (o.width + vehicle.width) + p.lateral_clearance
-        if side > 0:
-            lo[near] = np.maximum(lo[near], o.d + gap)
-        else:
-            hi[near] = np.minimum(hi[near], o.d - gap)
+    if not obstacles:
+        return
+    o_s, o_d, o_l, o_w = (np.array(c, float) for c in zip(
+        *((o.s, o.d, o.length, o.width) for o in obstacles), strict=True))  # fmt: skip
+    # the raw path never reached it, or it is behind the ego: no side
+    passed = (raw.s[-1] >= o_s) & (o_s + 0.5 * o_l >= s[0])
+    if not passed.any():
+        return
+    o_s, o_d, o_l, o_w = o_s[passed], o_d[passed], o_l[passed], o_w[passed]
+    left = np.interp(o_s, raw.s, raw.d) - o_d > 0  # passed on its left: d above it
+    # Overlap in s, widened by one grid step so that the samples on both sides of the
+    # overlap's ends are held (a linear interpolation between them then is too).
+    near = np.abs(s - o_s[:, None]) <= (0.5 * (o_l + vehicle.length) + p.path_spacing)[:, None]
+    gap = 0.5 * (o_w + vehicle.width) + p.lateral_clearance
+    floor = np.where(near & left[:, None], (o_d + gap)[:, None], -np.inf).max(axis=0)
+    ceiling = np.where(near & ~left[:, None], (o_d - gap)[:, None], np.inf).min(axis=0)
+    np.maximum(lo, floor, out=lo)
+    np.minimum(hi, ceiling, out=hi)
 
 
 def settle_in_lane(s, field: HazardField, settle_by: float, tolerance: float,
