@@ -246,9 +246,11 @@ class DaqpQp(_DenseData):
     change): with x_e the columns ``eliminate`` (default the first n_eq, e.g. the
     states of an MPC, E_e invertible) and u the others, x = T u + S b_eq. DAQP then
     solves the dense QP in u: H = T'PT (rebuilt when P changes), f = T'(P S b_eq + q),
-    rows A_in T u <= b_in - A_in S b_eq, all-zero rows (switched off) left out. Each
-    solve is one DAQP setup + solve started from the previous one's active set; a
-    failed warm start is retried cold, and anything but success goes to a clarabel
+    rows A_in T u <= b_in - A_in S b_eq, all-zero rows (switched off) left out, the
+    others in compact form (``daqp_rows``: repeated rows as one two-sided row, single-
+    entry rows as bounds). DAQP is set up once while H and those rows hold and each solve
+    updates f and the bounds, starting from the last solve's working set; a failed warm
+    start is retried cold, and anything but success goes to a clarabel
     solver of the same sparse problem (``settings``), built at the first failure and
     updated in place after that (``fallback=False``: DAQP's own answer).
     ``trust_infeasible``: a cold start's certificate of primal infeasibility is the
@@ -439,7 +441,7 @@ class DaqpQp(_DenseData):
         if shift is None:
             return q, b
         # A_in stays sparse: densified it cost as much per solve, 0.4 ms per new set of rows
-        # (the lane-change QP's rows change every plan) and ~1 MB per vehicle
+        # (the car-following MPC's mode switches change them) and ~1 MB per vehicle
         return self._TtP @ shift + self._Tt @ q, b[self.n_eq :] - self._in.matrix @ shift
 
     def _daqp(
