@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 DAQP_INF = 1e30  # DAQP's "no bound"
+ACTIVE, LOWER = 1, 2  # DAQP's sense bits: in the working set, at the lower side
 
 
 class CompactRows:
@@ -60,6 +61,15 @@ class CompactRows:
         if rows.size:
             lower[slots] = np.maximum.reduceat(-v[rows], at)
         return upper, lower
+
+    def sense(self, active: np.ndarray) -> np.ndarray:
+        """DAQP's sense of each constraint (its warm start) from the rows ``active``
+        (bool, m) of an earlier solve: 1 (in the working set) at the upper side, 3 (and
+        at the lower side) at the lower."""
+        sense = np.zeros(self.size, np.int32)
+        sense[self.slot[active & ~self.upper]] = ACTIVE | LOWER
+        sense[self.slot[active & self.upper]] = ACTIVE
+        return sense
 
     def active_rows(
         self, lam: np.ndarray, b: np.ndarray, upper: np.ndarray, lower: np.ndarray

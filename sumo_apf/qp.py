@@ -246,10 +246,12 @@ class DaqpQp(_DenseData):
     change): with x_e the columns ``eliminate`` (default the first n_eq, e.g. the
     states of an MPC, E_e invertible) and u the others, x = T u + S b_eq. DAQP then
     solves the dense QP in u: H = T'PT (rebuilt when P changes), f = T'(P S b_eq + q),
-    rows A_in T u <= b_in - A_in S b_eq, all-zero rows (switched off) left out, the
-    others in compact form (``daqp_rows``: repeated rows as one two-sided row, single-
-    entry rows as bounds). DAQP is set up once while H and those rows hold and each solve
-    updates f and the bounds, starting from the last solve's working set; a failed warm
+    rows A_in T u <= b_in - A_in S b_eq, all-zero rows (switched off) left out. From
+    the second solve on the same rows they go in compact form (``daqp_rows``: repeated
+    rows as one two-sided row, single-entry rows as bounds), DAQP is set up once while H
+    and those rows hold and each solve updates f and the bounds, starting from the last
+    solve's working set (a first solve: one setup + solve from the last active set); a
+    failed warm
     start is retried cold, and anything but success goes to a clarabel
     solver of the same sparse problem (``settings``), built at the first failure and
     updated in place after that (``fallback=False``: DAQP's own answer).
@@ -295,6 +297,8 @@ class DaqpQp(_DenseData):
         self._sense = np.zeros(m_in, dtype=np.int32)
         self._warm = False  # self._sense holds the last solve's active set
         self._model: daqp.Model | None = None  # the sparse route's DAQP workspace
+        self._rows: CompactRows | None = None  # A_c's rows in compact form, once reused
+        self._rows_seen = False  # A_c has been solved on once
 
     @property
     def P_pattern(self) -> sp.csc_matrix:
@@ -432,7 +436,7 @@ class DaqpQp(_DenseData):
             self._used = np.any(A_c != 0.0, axis=1)
             self._off = np.flatnonzero(~self._used)
             self._Ac = np.ascontiguousarray(A_c[self._used])
-            self._rows = CompactRows(self._Ac)
+            self._rows, self._rows_seen = None, False  # compact from their second solve on
 
     def _vectors(
         self, q: np.ndarray, b: np.ndarray, shift: np.ndarray | None
@@ -462,7 +466,19 @@ class DaqpQp(_DenseData):
         active = np.zeros(used.size, bool)
         if self._off.size and upper[self._off].min() < 0.0:  # a switched-off row: 0 <= b < 0
             return -1, np.full(H.shape[0], np.nan), 0, active
-        rows, b = self._rows, upper[used]
+        b = upper[used]
+        if self._rows is None and not self._rows_seen:
+            # the first solve on these rows: as they are (a QP whose rows change on every
+            # solve would pay for the compact form and a workspace each time)
+            self._rows_seen = True
+            sense = self._sense[used] if self._warm else np.zeros(b.size, np.int32)
+            u, _, flag, info = daqp.solve(H, f, A, b, self._blower[used], sense,
+                                          iter_limit=self._iter_limit)  # fmt: skip
+            active[used] = np.asarray(info["lam"], float) != 0.0
+            return int(flag), np.asarray(u, float), int(info["iterations"]), active
+        if self._rows is None:  # the same rows again: compact, on a kept workspace
+            self._rows = CompactRows(A)
+        rows = self._rows
         bu, bl = rows.sides(b)
         if np.any(bl > bu + _DAQP_PRIMAL_TOL):  # two rows of one direction disagree
             return -1, np.full(H.shape[0], np.nan), 0, active
@@ -474,7 +490,9 @@ class DaqpQp(_DenseData):
             # and DAQP keeps its working set from solve to solve (the warm start)
             model = daqp.Model()
             model.settings = {"iter_limit": self._iter_limit}
-            flag, _ = model.setup(H, f, rows.A, bu, bl, np.zeros(bu.size, np.int32))
+            sense = rows.sense(self._sense[used] != 0) if self._warm else None
+            flag, _ = model.setup(H, f, rows.A, bu, bl,
+                                  np.zeros(bu.size, np.int32) if sense is None else sense)
             if flag < 0:
                 return int(flag), np.full(H.shape[0], np.nan), 0, active
             self._model = model

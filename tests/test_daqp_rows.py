@@ -67,3 +67,25 @@ def test_the_compact_problem_has_the_original_minimiser_and_verdict():
         else:
             refused += 1
     assert solved > 50 and refused > 10, (solved, refused)  # both kinds were met
+
+
+def test_the_active_rows_as_a_warm_start_leave_no_iteration():
+    """The binding rows found from a compact solve, handed back as DAQP's sense, are its
+    whole working set: the same answer with at most one iteration."""
+    rng = np.random.default_rng(11)
+    checked = 0
+    for _ in range(100):
+        H, f, A, b = _random_problem(rng)
+        rows = CompactRows(A)
+        upper, lower = rows.sides(b)
+        if np.any(lower > upper):
+            continue
+        x, _, flag, info = daqp.solve(H, f, rows.A, upper, lower, np.zeros(rows.size, np.int32))
+        if flag <= 0 or info["iterations"] < 2:
+            continue
+        act = rows.active_rows(np.asarray(info["lam"]), b, upper, lower)
+        again = daqp.solve(H, f, rows.A, upper, lower, rows.sense(act))
+        assert again[2] > 0 and again[3]["iterations"] <= 1
+        np.testing.assert_allclose(again[0], x, rtol=1e-9, atol=1e-9)
+        checked += 1
+    assert checked > 10
