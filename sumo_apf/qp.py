@@ -490,9 +490,9 @@ class DaqpQp(_DenseData):
             # and DAQP keeps its working set from solve to solve (the warm start)
             model = daqp.Model()
             model.settings = {"iter_limit": self._iter_limit}
-            sense = rows.sense(self._sense[used] != 0) if self._warm else None
-            flag, _ = model.setup(H, f, rows.A, bu, bl,
-                                  np.zeros(bu.size, np.int32) if sense is None else sense)
+            cold = np.zeros(bu.size, np.int32)
+            sense = rows.sense(self._sense[used] != 0) if self._warm else cold
+            flag, _ = model.setup(H, f, rows.A, bu, bl, sense)
             if flag < 0:
                 return int(flag), np.full(H.shape[0], np.nan), 0, active
             self._model = model
