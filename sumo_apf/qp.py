@@ -453,36 +453,31 @@ class DaqpQp(_DenseData):
         upper: np.ndarray,
     ) -> tuple[int, np.ndarray, int, np.ndarray]:  # fmt: skip
         """(exit flag, u, iterations, active rows) of one DAQP solve on (H, f, the rows
-        ``used`` of A; None: all of them, as they are), warm started if ``self._warm``:
-        the dense route from ``self._sense``, set up afresh on every call (its numbers all
-        change; DAQP's in-place update of A costs more than a setup); the sparse route
-        in compact rows (``daqp_rows``) on a workspace kept while H and A_c hold."""
+        ``used`` of A; None: all of them), warm started if ``self._warm``. The dense route
+        and a first solve on new sparse rows take the rows as they are, set up afresh
+        (their numbers change; DAQP's in-place update of A costs more than a setup); the
+        same sparse rows again go in compact form (``daqp_rows``) on a workspace kept
+        while H and A_c hold (a QP whose rows change every solve would pay for both)."""
         if used is None:  # the dense route: every row as given
-            sense = self._sense.copy() if self._warm else np.zeros(upper.size, np.int32)
-            u, _, flag, info = daqp.solve(H, f, A, upper, self._blower, sense,
-                                          iter_limit=self._iter_limit)  # fmt: skip
-            active = np.asarray(info["lam"], float) != 0.0
-            return int(flag), np.asarray(u, float), int(info["iterations"]), active
+            return self._as_given(H, f, A, upper, self._blower, self._sense)
         active = np.zeros(used.size, bool)
         if self._off.size and upper[self._off].min() < 0.0:  # a switched-off row: 0 <= b < 0
             return -1, np.full(H.shape[0], np.nan), 0, active
         b = upper[used]
         if self._rows is None and not self._rows_seen:
-            # the first solve on these rows: as they are (a QP whose rows change on every
-            # solve would pay for the compact form and a workspace each time)
             self._rows_seen = True
-            sense = self._sense[used] if self._warm else np.zeros(b.size, np.int32)
-            u, _, flag, info = daqp.solve(H, f, A, b, self._blower[used], sense,
-                                          iter_limit=self._iter_limit)  # fmt: skip
-            active[used] = np.asarray(info["lam"], float) != 0.0
-            return int(flag), np.asarray(u, float), int(info["iterations"]), active
-        if self._rows is None:  # the same rows again: compact, on a kept workspace
+            flag, u, iters, active[used] = self._as_given(
+                H, f, A, b, self._blower[used], self._sense[used]
+            )
+            return flag, u, iters, active
+        if self._rows is None:
             self._rows = CompactRows(A)
         rows = self._rows
         bu, bl = rows.sides(b)
         if np.any(bl > bu + _DAQP_PRIMAL_TOL):  # two rows of one direction disagree
             return -1, np.full(H.shape[0], np.nan), 0, active
         bl = np.minimum(bl, bu)
+        cold = np.zeros(bu.size, np.int32)
         model = self._model
         if model is None:
             # H and A_c are factorised once for as long as their numbers hold: a solve
@@ -490,7 +485,6 @@ class DaqpQp(_DenseData):
             # and DAQP keeps its working set from solve to solve (the warm start)
             model = daqp.Model()
             model.settings = {"iter_limit": self._iter_limit}
-            cold = np.zeros(bu.size, np.int32)
             sense = rows.sense(self._sense[used] != 0) if self._warm else cold
             flag, _ = model.setup(H, f, rows.A, bu, bl, sense)
             if flag < 0:
@@ -499,10 +493,21 @@ class DaqpQp(_DenseData):
         elif self._warm:
             model.update(f=f, bupper=bu, blower=bl)
         else:
-            model.update(f=f, bupper=bu, blower=bl, sense=np.zeros(bu.size, np.int32))
+            model.update(f=f, bupper=bu, blower=bl, sense=cold)
         u, _, flag, info = model.solve()
         active[used] = rows.active_rows(np.array(info["lam"], float), b, bu, bl)
         return int(flag), np.array(u, float), int(info["iterations"]), active
+
+    def _as_given(
+        self, H: np.ndarray, f: np.ndarray, A: np.ndarray, upper: np.ndarray,
+        lower: np.ndarray, last: np.ndarray,
+    ) -> tuple[int, np.ndarray, int, np.ndarray]:  # fmt: skip
+        """``_daqp`` on these rows as they are, one setup + solve, warm started from the
+        sense ``last`` of the last active set if ``self._warm``."""
+        sense = last.copy() if self._warm else np.zeros(upper.size, np.int32)
+        u, _, flag, info = daqp.solve(H, f, A, upper, lower, sense, iter_limit=self._iter_limit)
+        active = np.asarray(info["lam"], float) != 0.0
+        return int(flag), np.asarray(u, float), int(info["iterations"]), active
 
     def _fall_back(
         self, q: np.ndarray, b: np.ndarray, flag: int, iterations: int, t0: float

@@ -74,6 +74,12 @@ class Obstacle:
     speed: float = 0.0  # [m/s] along s (the field itself treats obstacles as static)
 
 
+def obstacle_columns(obstacles: tuple[Obstacle, ...]) -> tuple[np.ndarray, ...]:
+    """(s, d, length, width) [m] of the obstacles (at least one) as arrays."""
+    columns = zip(*((o.s, o.d, o.length, o.width) for o in obstacles), strict=True)
+    return tuple(np.array(c, float) for c in columns)
+
+
 @dataclass(frozen=True)
 class _Section:
     """Plain-float copy of one lane section for ``gradient_at``."""

@@ -70,7 +70,7 @@ from sumo_apf.config import ApfParams, BaselineParams, SimConfig, VehicleParams
 from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import EgoObservation, Neighbours
-from sumo_apf.planning.apf import HazardField, Obstacle
+from sumo_apf.planning.apf import HazardField, Obstacle, obstacle_columns
 from sumo_apf.planning.gdm import (
     SPEED_FLOOR,
     Descent,
@@ -344,8 +344,7 @@ class StandardPlanner:
     def _arrays(self, obstacles: tuple[Obstacle, ...]) -> tuple[np.ndarray, ...]:
         """(s, d, length, width) [m] of the obstacles as arrays, gathered once a plan."""
         if self._obstacle_arrays is None or self._obstacle_arrays[0] is not obstacles:
-            columns = zip(*((o.s, o.d, o.length, o.width) for o in obstacles), strict=True)
-            self._obstacle_arrays = (obstacles, tuple(np.array(c, float) for c in columns))
+            self._obstacle_arrays = (obstacles, obstacle_columns(obstacles))
         return self._obstacle_arrays[1]
 
     def free_length(self, s0: float, lane: int, obstacles: tuple[Obstacle, ...]) -> float:

@@ -63,7 +63,7 @@ import scipy.sparse as sp
 from scipy.linalg import solve_banded
 
 from sumo_apf.config import GRAVITY, ApfParams, VehicleParams
-from sumo_apf.planning.apf import UNIFORM_MARGIN, HazardField
+from sumo_apf.planning.apf import UNIFORM_MARGIN, HazardField, obstacle_columns
 from sumo_apf.qp import PersistentQp, default_settings
 
 SPEED_FLOOR = 1.0  # [m/s] below: the curvature bound of eq 16 uses this speed (no v = 0)
@@ -287,8 +287,7 @@ def keep_clear(s, raw: Descent, obstacles, vehicle: VehicleParams, p: ApfParams,
     ``p.lateral_clearance`` to every obstacle the raw path passes, on the side it passes."""
     if not obstacles:
         return
-    o_s, o_d, o_l, o_w = (np.array(c, float) for c in zip(
-        *((o.s, o.d, o.length, o.width) for o in obstacles), strict=True))  # fmt: skip
+    o_s, o_d, o_l, o_w = obstacle_columns(obstacles)
     # the raw path never reached it, or it is behind the ego: no side
     passed = (raw.s[-1] >= o_s) & (o_s + 0.5 * o_l >= s[0])
     if not passed.any():

@@ -192,7 +192,7 @@ class PlanningRoad:
         change plan's reference was 0.1-0.2 ms). ``s`` from ``lattice``."""
         first = _lattice_index(s)
         if first is None:
-            d = np.where(s <= path.s[-1], np.interp(s, path.s, path.d), self.centre(s, lane))
+            d = self._on_path(s, path, lane)
             return self.reference(s, d, v, lane, mode, target_id, info, target_lane, cap)
         cached = self._path
         end = first + s.size
@@ -200,8 +200,7 @@ class PlanningRoad:
                 or not cached[2] <= first < end <= cached[3]):  # fmt: skip
             last = max(end, min(math.ceil(path.s[-1] / SPACING) + s.size, self._lattice_size))
             at = np.arange(first, last) * SPACING
-            d = np.where(at <= path.s[-1], np.interp(at, path.s, path.d), self.centre(at, lane))
-            ref = ReferenceTrajectory.from_frenet(self.line, at, d, 0.0)
+            ref = ReferenceTrajectory.from_frenet(self.line, at, self._on_path(at, path, lane), 0.0)
             limit = anti_slip_speed(ref.curvature, self.vehicle.friction)
             geometry = _LaneGeometry(ref.d, ref.x, ref.y, ref.yaw, ref.curvature, limit)
             for field in dataclasses.fields(geometry):  # every plan's reference views it
@@ -213,6 +212,10 @@ class PlanningRoad:
         limit = np.minimum(geometry.limit[k], road.cap(s, lane))
         v = np.minimum(np.broadcast_to(np.asarray(v, float), s.shape), limit)
         return _sliced(geometry, k, s, v, mode, target_id, info, target_lane)
+
+    def _on_path(self, s: np.ndarray, path, lane: int) -> np.ndarray:
+        """[m] d at s on ``path`` (its s, d), the centre of ``lane`` past its end."""
+        return np.where(s <= path.s[-1], np.interp(s, path.s, path.d), self.centre(s, lane))
 
     def _lane_geometry(self, lane: int) -> _LaneGeometry:
         """``lane``'s centre on the whole lattice, speeds = eq 16 and the road's cap there
