@@ -20,8 +20,9 @@ import sys
 import time
 from pathlib import Path
 
+# only light modules at the top: --help and bad arguments answer before numpy and scipy load
+from sumo_apf.config import PLANNER_NAMES
 from sumo_apf.errors import InputError
-from sumo_apf.scenario import PLANNER_NAMES
 
 
 def _default_out(config: Path, seed: int) -> Path:
@@ -121,14 +122,14 @@ def _out_of(args: argparse.Namespace, config: Path, scenario) -> Path:
 
 def _load_input(args: argparse.Namespace, end: float | None):
     """(config path, scenario or None, end, out folder), checked; nothing written yet."""
-    from sumo_apf.config import default_config
-    from sumo_apf.scenario import load_scenario
-
     config = Path(args.config)
     if not config.exists():
         raise InputError(f"{config}: file does not exist")
     end = end if end is not None else args.end
     _positive_time(end, "--end")
+    from sumo_apf.config import default_config
+    from sumo_apf.scenario import load_scenario
+
     scenario = load_scenario(config) if config.suffix == ".toml" else None
     if scenario is not None and end is None:
         _positive_time(scenario.end, f"{config}: scenario.end =")  # TOML has nan and inf too
@@ -215,9 +216,6 @@ def _remove_refused(new_dirs: list[Path]) -> None:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from sumo_apf.cosim import run
-    from sumo_apf.progress import RunProgress
-
     if args.gui:
         _check_display()
     loaded = _load_input(args, None)
@@ -225,6 +223,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if (out / "summary.json").is_file() and not args.overwrite:
         raise InputError(f"{out}: already holds a run (summary.json); choose another --out, "
                          "or pass --overwrite to replace it")  # fmt: skip
+    from sumo_apf.cosim import run
+    from sumo_apf.progress import RunProgress
+
     new_dirs = _new_dirs(out / "scenario")  # a scenario's files go there
     progress = RunProgress(Path(args.config).stem, quiet=args.quiet)
     try:

@@ -13,6 +13,9 @@ from typing import Any
 
 from sumo_apf.errors import ConfigError
 
+# the planners a run may use (--planner, a scenario's or a study's planner)
+PLANNER_NAMES = ("apf", "standard", "sumo", "lane-keep")
+
 GRAVITY = 9.81  # [m/s^2]
 AIR_DENSITY = 1.206  # [kg/m^3] at 20 degC, sea level
 

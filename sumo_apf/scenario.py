@@ -46,13 +46,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from sumo_apf.config import SimConfig, default_config, with_overrides
+from sumo_apf.config import PLANNER_NAMES, SimConfig, default_config, with_overrides
 from sumo_apf.errors import ConfigError, InputError
 from sumo_apf.sumo.network import check_speed, read_net, speed_limit
 from sumo_apf.sumo.session import read_sumocfg
 
 KMH = 1.0 / 3.6
-PLANNER_NAMES = ("apf", "standard", "sumo", "lane-keep")
 _OBSTACLE_TYPE = "scripted"
 _LANE_REQUEST_MARGIN = 1.0  # [s] a scripted lane-change request outlasts its move by this
 

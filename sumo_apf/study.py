@@ -31,9 +31,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from sumo_apf.config import SimConfig, default_config, with_overrides
+from sumo_apf.config import PLANNER_NAMES, SimConfig, default_config, with_overrides
 from sumo_apf.errors import ConfigError, InputError
-from sumo_apf.scenario import PLANNER_NAMES, load_scenario, read_toml
+from sumo_apf.scenario import load_scenario, read_toml
 from sumo_apf.sumo.session import read_sumocfg, sumo_version
 
 STUDY_KEYS = ("name", "base", "end", "ego", "ssm", "description")

@@ -284,3 +284,21 @@ def test_run_gets_the_progress_display(tmp_path, monkeypatch):
                         or _summary())  # fmt: skip
     assert main(["run", str(STRAIGHT), "--out", str(tmp_path / "o"), "--quiet"]) == 0
     assert isinstance(got[0], RunProgress) and got[0].quiet
+
+
+@pytest.mark.parametrize("argv", [["--help"], ["run", "missing.sumocfg"],
+                                  ["run", str(STRAIGHT), "--end", "-1"]])  # fmt: skip
+def test_help_and_early_refusals_answer_before_numpy_loads(tmp_path, argv):
+    """The command line's top imports are light: ``--help``, a missing file and a bad
+    ``--end`` answer in a fresh interpreter without loading numpy, scipy or libsumo
+    (about 0.1 s against the ~1 s those take to import)."""
+    import subprocess
+    import sys
+
+    probe = ("import sys\nfrom sumo_apf.cli import main\ntry:\n    code = main(sys.argv[1:])\n"
+             "except SystemExit as e:\n    code = e.code\n"
+             "heavy = [m for m in ('numpy', 'scipy', 'libsumo', 'pandas') if m in sys.modules]\n"
+             "print('HEAVY', heavy, 'CODE', code)")  # fmt: skip
+    out = subprocess.run([sys.executable, "-c", probe, *argv], capture_output=True, text=True,
+                         cwd=tmp_path, check=False).stdout  # fmt: skip
+    assert out.strip().endswith("HEAVY [] CODE " + ("0" if argv == ["--help"] else "2")), out
