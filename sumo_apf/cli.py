@@ -487,6 +487,10 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("sumo-apf: interrupted; the run folder holds an incomplete run", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # `sumo-apf run ... | head`: the reader left; the run is written
+        # the interpreter's flush of stdout at exit would raise again: point it at devnull
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141  # 128 + SIGPIPE, as a shell reports a command a closed pipe stopped
 
 
 if __name__ == "__main__":

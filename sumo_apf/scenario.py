@@ -49,7 +49,7 @@ from typing import Any
 from sumo_apf.config import PLANNER_NAMES, SimConfig, default_config, with_overrides
 from sumo_apf.errors import ConfigError, InputError
 from sumo_apf.sumo.network import check_speed, read_net, speed_limit
-from sumo_apf.sumo.session import read_sumocfg
+from sumo_apf.sumo.session import parse_xml, read_sumocfg
 
 KMH = 1.0 / 3.6
 _OBSTACLE_TYPE = "scripted"
@@ -272,7 +272,7 @@ def load_scenario(path: Path) -> Scenario:
 def _ego_route(network: Path) -> list[str]:
     """Edges of the route of the vehicle ``ego`` in the network's route files."""
     for route_file in read_sumocfg(network).route_files:
-        root = ET.parse(route_file).getroot()
+        root = parse_xml(route_file)
         routes = {r.get("id"): r.get("edges", "").split() for r in root.iter("route")}
         for veh in root.iter("vehicle"):
             if veh.get("id") == "ego":
@@ -319,7 +319,7 @@ def write_sumo_files(scenario: Scenario, folder: Path) -> Path:
     route_files = [_write(root, folder / "scenario.rou.xml")]
     if scenario.background_traffic:
         for i, rf in enumerate(net_cfg.route_files):
-            bg = ET.parse(rf).getroot()
+            bg = parse_xml(rf)
             for veh in [x for x in bg.iter("vehicle") if x.get("id") == "ego"]:
                 bg.remove(veh)
             route_files.append(_write(bg, folder / f"background{i}.rou.xml"))

@@ -34,7 +34,7 @@ from typing import Any
 from sumo_apf.config import PLANNER_NAMES, SimConfig, default_config, with_overrides
 from sumo_apf.errors import ConfigError, InputError
 from sumo_apf.scenario import load_scenario, read_toml
-from sumo_apf.sumo.session import read_sumocfg, sumo_version
+from sumo_apf.sumo.session import open_xml, read_sumocfg, sumo_version
 
 STUDY_KEYS = ("name", "base", "end", "ego", "ssm", "description")
 # the sweep keys that are not configuration paths
@@ -325,8 +325,8 @@ def write_scaled_sumocfg(sumocfg: Path, scale: float, folder: Path, ego_id: str 
     for el in _input_files(root):
         paths = [(sumocfg.parent / p.strip()).resolve() for p in el.get("value").split(",")]
         if el.tag == "route-files" and scale != 1.0:
-            paths = [_scaled_routes(p, scale, folder / f"scaled{i}.{p.name}", ego_id)
-                     for i, p in enumerate(paths)]  # fmt: skip
+            paths = [_scaled_routes(p, scale, folder / f"scaled{i}.{p.name.removesuffix('.gz')}",
+                                    ego_id) for i, p in enumerate(paths)]  # fmt: skip
         el.set("value", ",".join(str(p) for p in paths))
     out = folder / sumocfg.name
     ET.ElementTree(root).write(out, encoding="UTF-8", xml_declaration=True)
@@ -334,7 +334,9 @@ def write_scaled_sumocfg(sumocfg: Path, scale: float, folder: Path, ego_id: str 
 
 
 def _scaled_routes(src: Path, scale: float, dst: Path, ego_id: str) -> Path:
-    tree = ET.parse(src)
+    """A plain-XML copy of route file ``src`` (plain or gzip) with the types scaled."""
+    with open_xml(src) as f:
+        tree = ET.parse(f)
     root = tree.getroot()
     ego_type = None
     users: dict[str, int] = {}

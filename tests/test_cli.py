@@ -66,6 +66,41 @@ def test_malformed_net_file(tmp_path):
     assert not (tmp_path / "out" / "summary.json").exists()
 
 
+def _gzipped(src: Path, dst: Path) -> Path:
+    import gzip
+
+    dst.write_bytes(gzip.compress(src.read_bytes()))
+    return dst
+
+
+def test_gzipped_network_and_routes_drive_as_the_plain_files(tmp_path):
+    """OSM Web Wizard writes ``osm.net.xml.gz``; SUMO and sumolib read gzip as they read
+    plain XML, and so does the run: the same trajectory, float for float."""
+    import pandas as pd
+
+    net = _gzipped(NETWORKS / "curve.net.xml", tmp_path / "curve.net.xml.gz")
+    routes = _gzipped(NETWORKS / "curve.rou.xml", tmp_path / "curve.rou.xml.gz")
+    runs = {}
+    for name, cfg in (("plain", NETWORKS / "curve.sumocfg"),
+                      ("gzip", _cfg(tmp_path, net=net, routes=routes))):  # fmt: skip
+        proc = sumo_apf("run", cfg, "--end", "4", "--out", tmp_path / name)
+        assert proc.returncode == 0, proc.stderr
+        runs[name] = pd.read_parquet(tmp_path / name / "trajectory.parquet")
+    assert len(runs["plain"]) > 50
+    wall_clock = ["planner_time", "path_time", "speed_time", "controller_time", "mpc_solve_time"]
+    plain, zipped = (runs[k].drop(columns=wall_clock) for k in ("plain", "gzip"))
+    pd.testing.assert_frame_equal(zipped, plain)
+
+
+def test_truncated_gzip_network(tmp_path):
+    whole = _gzipped(NETWORKS / "curve.net.xml", tmp_path / "whole.net.xml.gz").read_bytes()
+    (tmp_path / "cut.net.xml.gz").write_bytes(whole[: len(whole) // 2])
+    cfg = _cfg(tmp_path, net=tmp_path / "cut.net.xml.gz", routes=NETWORKS / "curve.rou.xml")
+    assert_one_line_error(sumo_apf("run", cfg, "--out", tmp_path / "out"), "cut.net.xml.gz",
+                          "gzip")  # fmt: skip
+    assert not (tmp_path / "out").exists()
+
+
 def test_step_length_not_a_multiple_of_plant_step(tmp_path):
     (tmp_path / "r.rou.xml").write_text("<routes/>")
     cfg = _cfg(tmp_path, net=NETWORKS / "curve.net.xml", step="0.055")

@@ -106,6 +106,22 @@ def test_scaled_sumocfg_scales_every_type_but_the_egos(tmp_path):
     assert scales == {"ego_type": None, "car": "0.5", "truck": "0.5"}
 
 
+def test_scaled_demand_from_gzipped_routes_is_plain_xml(tmp_path):
+    import gzip
+
+    src = ET.parse(NETWORKS / "curve_dense.sumocfg").getroot()
+    for name in ("curve.net.xml", "curve_dense.rou.xml"):
+        (tmp_path / f"{name}.gz").write_bytes(gzip.compress((NETWORKS / name).read_bytes()))
+    src.find("input/net-file").set("value", "curve.net.xml.gz")
+    src.find("input/route-files").set("value", "curve_dense.rou.xml.gz")
+    ET.ElementTree(src).write(tmp_path / "gz.sumocfg")
+    cfg = write_scaled_sumocfg(tmp_path / "gz.sumocfg", 0.5, tmp_path / "out")
+    route_file = Path(ET.parse(cfg).getroot().find("input/route-files").get("value"))
+    assert route_file.suffix == ".xml"  # a plain copy, named so
+    scales = {vt.get("id"): vt.get("scale") for vt in ET.parse(route_file).getroot().iter("vType")}
+    assert scales == {"ego_type": None, "car": "0.5", "truck": "0.5"}
+
+
 def test_penetration_is_a_sweep_key_with_its_own_run_ids(tmp_path):
     study = load_study(write(tmp_path, "ssm = true\n[sweep]\nseed = [1, 2]\n"
                                        "penetration = [0.0, 0.25]\n"))  # fmt: skip

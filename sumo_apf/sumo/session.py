@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import gzip
 import importlib.metadata
 import xml.etree.ElementTree as ET
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
+from xml.parsers import expat
 
 import sumolib
 
@@ -23,13 +26,43 @@ class SumoConfig:
     end: float | None  # [s] None = until the ego's route ends
 
 
-def _parse_xml(path: Path) -> ET.Element:
-    if not path.is_file():
+_GZIP_MAGIC = b"\x1f\x8b"
+# what a truncated or corrupt gzip file raises while it is read
+_GZIP_ERRORS = (gzip.BadGzipFile, EOFError, zlib.error)
+
+
+def open_xml(path: Path):
+    """``path`` opened for reading in binary, decompressed if it is gzip: SUMO and sumolib
+    read both, and OSM Web Wizard writes its network as ``osm.net.xml.gz``."""
+    if not Path(path).is_file():
         raise InputError(f"{path}: file does not exist")
+    with open(path, "rb") as f:
+        zipped = f.read(2) == _GZIP_MAGIC
+    return gzip.open(path, "rb") if zipped else open(path, "rb")
+
+
+def parse_xml(path: Path) -> ET.Element:
+    """The root element of an XML file, plain or gzip; malformed: InputError."""
     try:
-        return ET.parse(path).getroot()
+        with open_xml(path) as f:
+            return ET.parse(f).getroot()
     except ET.ParseError as exc:
         raise InputError(f"{path}: malformed XML ({exc})") from exc
+    except _GZIP_ERRORS as exc:
+        raise InputError(f"{path}: not a readable gzip file ({exc})") from exc
+
+
+def check_well_formed(path: Path) -> None:
+    """InputError unless ``path`` (plain or gzip) is well-formed XML. expat alone, no tree:
+    a 24 MB city network's tree took 1.5 s and its memory only to be thrown away."""
+    parser = expat.ParserCreate()
+    try:
+        with open_xml(path) as f:
+            parser.ParseFile(f)
+    except expat.ExpatError as exc:
+        raise InputError(f"{path}: malformed XML ({exc})") from exc
+    except _GZIP_ERRORS as exc:
+        raise InputError(f"{path}: not a readable gzip file ({exc})") from exc
 
 
 def _option(root: ET.Element, name: str) -> str | None:
@@ -53,7 +86,7 @@ def read_sumocfg(path: Path) -> SumoConfig:
     path = Path(path)
     if path.suffix != ".sumocfg":
         raise InputError(f"{path}: expected a .sumocfg file")
-    root = _parse_xml(path)
+    root = parse_xml(path)
     net = _option(root, "net-file")
     if not net:
         raise InputError(f"{path}: no <net-file> in <input>")
@@ -68,7 +101,7 @@ def read_sumocfg(path: Path) -> SumoConfig:
         if not r.is_file():
             raise InputError(f"{path}: route file '{r.name}' does not exist ({r})")
     for f in (net_file, *routes):
-        _parse_xml(f)
+        check_well_formed(f)
     step = _float_option(root, path, "step-length", 1.0)
     if step <= 0:
         raise InputError(f"{path}: step-length {step} must be > 0")
