@@ -100,3 +100,31 @@ def test_lane_layout_follows_edges(net):
 def test_unknown_edge_is_named(net):
     with pytest.raises(GeometryError, match="nope"):
         route_geometry(net, ["e1", "nope"])
+
+
+def test_the_other_directions_lane_is_not_a_feeder_through_its_u_turn(tmp_path):
+    """A two-way street a -> b -> c with a side road s -> b, turnarounds on (netconvert's
+    default, and OpenStreetMap conversions'): the side road feeds the route at b, the
+    oncoming lanes c -> b and b -> a do not. Through their U-turn connections they had
+    been feeders, and an oncoming car was placed in the ego's lane (a phantom leader
+    ahead of the junction, a car behind met head-on on a narrow street)."""
+    nodes = {"a": (0.0, 0.0), "b": (200.0, 0.0), "c": (400.0, 0.0), "s": (200.0, -150.0)}
+    (tmp_path / "n.nod.xml").write_text("<nodes>" + "".join(
+        f'<node id="{k}" x="{x}" y="{y}" type="priority"/>' for k, (x, y) in nodes.items())
+        + "</nodes>")  # fmt: skip
+    edges = [("ab", "a", "b"), ("ba", "b", "a"), ("bc", "b", "c"), ("cb", "c", "b"),
+             ("sb", "s", "b")]  # fmt: skip
+    (tmp_path / "n.edg.xml").write_text("<edges>" + "".join(
+        f'<edge id="{i}" from="{f}" to="{t}" numLanes="1" speed="13.9"/>' for i, f, t in edges)
+        + "</edges>")  # fmt: skip
+    out = tmp_path / "n.net.xml"
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "n.nod.xml"),
+                    "-e", str(tmp_path / "n.edg.xml"), "-o", str(out)],
+                   check=True, capture_output=True)  # fmt: skip
+    net = sumolib.net.readNet(str(out), withInternal=True)
+    lanes = [lane for e in net.getEdges() for lane in e.getLanes()]
+    assert any(c.getDirection() == "t" for lane in lanes for c in lane.getOutgoing())
+    corridor = route_geometry(net, ["ab", "bc"]).corridor
+    feeders = {i for i in corridor.lane_ids() if any(st.feeder for st in corridor.stretches(i))}
+    assert "sb_0" in feeders
+    assert not feeders & {"cb_0", "ba_0"}

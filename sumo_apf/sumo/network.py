@@ -380,10 +380,16 @@ def _fill_junctions(grid, C, W, V, shapes) -> None:
         V[rows, k] = speed
 
 
+# SUMO's link directions of a U-turn (right- and left-hand traffic)
+_TURNAROUNDS = ("t", "T")
+
+
 def _feeder_stretches(net, edges, index, i, known, route_ids) -> list[CorridorLane]:
     """Lanes outside the route that lead into edge i's lanes (on-ramps, side roads), and
     the junction lanes of their connections: a vehicle on one is placed where it will
-    enter, at the start of the lane it joins."""
+    enter, at the start of the lane it joins. Not through a U-turn: on a two-way street
+    that is the other direction's lane, whose oncoming cars were placed in the ego's lane
+    (a phantom leader ahead, or a car behind met head-on on a narrow street)."""
     starts = {st.lane_id: st for st in known}
     out = []
     for r, lane in enumerate(edges[i]):
@@ -395,7 +401,7 @@ def _feeder_stretches(net, edges, index, i, known, route_ids) -> list[CorridorLa
                 continue
             for src in edge.getLanes():
                 for c in src.getOutgoing():
-                    if c.getToLane() is not lane:
+                    if c.getToLane() is not lane or c.getDirection() in _TURNAROUNDS:
                         continue
                     k = index[i][r]
                     vias = [(v, net.getLane(v).getLength()) for v, _ in _via_shapes(net, c)]
