@@ -102,12 +102,14 @@ class DriveSetup:
     seed: int
     where: str  # names the run in messages (its .sumocfg)
     desired_speed_from_sumo: bool = False
-    routes: dict = field(default_factory=dict)  # (edges, vclass, curvature) -> RouteGeometry
+    # (edges, vclass, curvature, width) -> RouteGeometry
+    routes: dict = field(default_factory=dict)
 
-    def route(self, edges: tuple[str, ...], vclass: str, curvature: float) -> RouteGeometry:
-        key = (edges, vclass, curvature)
+    def route(self, edges: tuple[str, ...], vclass: str, curvature: float,
+              width: float) -> RouteGeometry:  # fmt: skip
+        key = (edges, vclass, curvature, width)
         if key not in self.routes:
-            self.routes[key] = route_geometry(self.net, list(edges), vclass, curvature)
+            self.routes[key] = route_geometry(self.net, list(edges), vclass, curvature, width)
         return self.routes[key]
 
 
@@ -185,7 +187,7 @@ class ControlledVehicle:
         edges, self.turns_back_at = before_u_turn(setup.net, tuple(api.vehicle.getRoute(vid)))
         self._check_route_ahead(setup.where, cfg, edges[-1])
         curvature = steerable_curvature(cfg.vehicle, cfg.road)
-        route = setup.route(edges, vtype.vclass, curvature)
+        route = setup.route(edges, vtype.vclass, curvature, cfg.vehicle.width)
         if setup.desired_speed_from_sumo:
             cfg = _own_speed(cfg, bridge.own_speed(route.speed_limit))
         # SUMO's own speed (its speedFactor on the limits) and SUMO's own driving need no

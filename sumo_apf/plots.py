@@ -65,7 +65,8 @@ def run_geometry(summary: dict) -> RouteGeometry:
     net = read_net(read_sumocfg(Path(summary["sumocfg"])).net_file)
     vclass = summary.get("ego_vehicle", {}).get("vclass", "passenger")
     kappa = summary.get("reference_max_curvature_1pm", np.inf)
-    return route_geometry(net, summary["route_edges"], vclass, kappa)
+    width = summary.get("config", {}).get("vehicle", {}).get("width", 0.0)
+    return route_geometry(net, summary["route_edges"], vclass, kappa, width)
 
 
 @dataclass(frozen=True)

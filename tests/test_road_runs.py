@@ -129,3 +129,27 @@ def test_a_run_that_leaves_the_road_fails_and_says_where(tmp_path):
     failure = summary["failure"]
     assert failure["value"] > failure["threshold"] and failure["duration_s"] > 1.0
     assert not summary["route_completed"]
+
+
+def test_meeting_oncoming_cars_on_a_narrow_two_way_street(tmp_path):
+    """OSM's lanes=1 both ways: lanes 1.6 m apart, narrower than two cars. Centred in its
+    lane the ego met every oncoming car 0.2 m deep; it keeps right instead and passes
+    three of them (SUMO's, centred in theirs) untouched, its route completed."""
+    from test_route_geometry import _two_way_street
+
+    net = _two_way_street(tmp_path, 1.6)
+    (tmp_path / "r.rou.xml").write_text(
+        '<routes><vType id="car" length="4.6" width="1.8"/>'
+        '<vehicle id="ego" type="car" depart="0" departSpeed="10"><route edges="ab bc"/></vehicle>'
+        + "".join(f'<vehicle id="on{i}" type="car" depart="{3 * i}" departSpeed="10">'
+                  '<route edges="cb ba"/></vehicle>' for i in range(3))
+        + "</routes>")  # fmt: skip
+    (tmp_path / "c.sumocfg").write_text(
+        f'<configuration><input><net-file value="{net}"/><route-files value="r.rou.xml"/>'
+        '</input><time><step-length value="0.1"/></time></configuration>')  # fmt: skip
+    summary = run(RunRequest(sumocfg=tmp_path / "c.sumocfg", out_dir=tmp_path / "out",
+                             desired_speed_from_sumo=True))  # fmt: skip
+    _completed_without_fault(summary)
+    assert summary["collisions"] == 0
+    traffic = pd.read_parquet(tmp_path / "out" / "traffic.parquet")
+    assert set(traffic["id"].astype(str)) >= {"on0", "on1", "on2"}  # all three were met

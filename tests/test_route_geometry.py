@@ -1,6 +1,7 @@
 """Reference line from a SUMO route: several edges, internal lanes, changing lane counts."""
 
 import subprocess
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -128,3 +129,62 @@ def test_the_other_directions_lane_is_not_a_feeder_through_its_u_turn(tmp_path):
     feeders = {i for i in corridor.lane_ids() if any(st.feeder for st in corridor.stretches(i))}
     assert "sb_0" in feeders
     assert not feeders & {"cb_0", "ba_0"}
+
+
+def _two_way_street(tmp_path, lane_width: float) -> Path:
+    """a -> b -> c (200 m each) and back, one lane each way of ``lane_width`` [m], spread
+    to the right of the street's centre line (OSM's lanes=1 both ways at 1.6 m)."""
+    nodes = {"a": (0.0, 0.0), "b": (200.0, 0.0), "c": (400.0, 0.0)}
+    (tmp_path / "n.nod.xml").write_text("<nodes>" + "".join(
+        f'<node id="{k}" x="{x}" y="{y}" type="priority"/>' for k, (x, y) in nodes.items())
+        + "</nodes>")  # fmt: skip
+    edges = [("ab", "a", "b"), ("ba", "b", "a"), ("bc", "b", "c"), ("cb", "c", "b")]
+    (tmp_path / "n.edg.xml").write_text("<edges>" + "".join(
+        f'<edge id="{i}" from="{f}" to="{t}" numLanes="1" speed="13.9" width="{lane_width}"/>'
+        for i, f, t in edges) + "</edges>")  # fmt: skip
+    out = tmp_path / "n.net.xml"
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "n.nod.xml"),
+                    "-e", str(tmp_path / "n.edg.xml"), "-o", str(out), "--no-turnarounds"],
+                   check=True, capture_output=True)  # fmt: skip
+    return out
+
+
+@pytest.mark.parametrize("lane_width, shift", [(1.6, 1.85 + 0.1 - 1.6), (3.2, 0.0)])
+def test_a_lane_too_close_to_its_oncoming_lane_keeps_away_from_it(tmp_path, lane_width, shift):
+    """Lanes 1.6 m apart (a car is 1.85 m wide): the ego's lane centre moves right until a
+    car as wide centred in the oncoming lane clears it by 0.1 m, along the whole street
+    and through the junction; 3.2 m lanes stay where SUMO has them."""
+    net = sumolib.net.readNet(str(_two_way_street(tmp_path, lane_width)), withInternal=True)
+    plain = route_geometry(net, ["ab", "bc"])
+    kept = route_geometry(net, ["ab", "bc"], vehicle_width=1.85)
+    s = np.arange(5.0, 395.0, 1.0)
+    moved = kept.layout.centres(s)[:, 0] - plain.layout.centres(s)[:, 0]
+    np.testing.assert_allclose(moved, -shift, atol=1e-9)  # to the right: d < 0
+    oncoming = np.asarray(net.getLane("cb_0").getShape())
+    x, y = kept.line.to_cartesian(s, kept.layout.centres(s)[:, 0])
+    gap = np.abs(np.interp(x, oncoming[::-1, 0], oncoming[::-1, 1]) - y)
+    assert gap.min() >= 1.85 + 0.1 - 1e-6  # two 1.85 m cars, centred, 0.1 m apart
+
+
+def test_a_turn_sumo_makes_only_through_turnarounds_is_a_u_turn(tmp_path):
+    """A -> B then B -> C back beside it, C 8 m from A: netconvert connects the two only by
+    a turnaround (dir "t"), though the second edge is not the first one's reverse. The
+    route is driven up to B and handed to SUMO there; before, the reference line could
+    not follow the turn and the car stood 8 m before it for good, the road behind it full."""
+    from sumo_apf.sumo.network import before_u_turn
+
+    (tmp_path / "n.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/>'
+                                        '<node id="B" x="300" y="0"/><node id="C" x="0" y="8"/>'
+                                        "</nodes>")  # fmt: skip
+    (tmp_path / "n.edg.xml").write_text(
+        '<edges><edge id="in" from="A" to="B" numLanes="1"/>'
+        '<edge id="back" from="B" to="C" numLanes="1"/></edges>'
+    )
+    out = tmp_path / "n.net.xml"
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "n.nod.xml"),
+                    "-e", str(tmp_path / "n.edg.xml"), "-o", str(out)],
+                   check=True, capture_output=True)  # fmt: skip
+    net = sumolib.net.readNet(str(out), withInternal=True)
+    links = net.getEdge("in").getConnections(net.getEdge("back"))
+    assert [c.getDirection() for c in links] == ["t"]
+    assert before_u_turn(net, ("in", "back")) == (("in",), "B")

@@ -41,6 +41,14 @@ _BLEND_LENGTH = 150.0  # [m] the chain moves to a continuing lane over this (or 
 _SEARCH_MARGIN = 30.0  # [m] + 5 %: window of s around an edge's chain position for projection
 _JUNCTION_GAP = 80.0  # [m] a lane absent for at most this between two edges is bridged
 _SECTION_TOLERANCE = 0.01  # [m] grid rows closer than this are one layout section
+# A two-way street narrower than two cars (OpenStreetMap's lanes=1 for both directions:
+# SUMO gives each half the carriageway, lanes 1.6 m apart) has its lane's centre moved
+# away from the oncoming lane until a car of the ego's width centred there clears the
+# ego by this [m]: centred, a 1.85 m car met every oncoming one 0.2 m deep, which
+# SUMO's drivers, checked by lane, pass through
+_ONCOMING_CLEARANCE = 0.1
+_ONCOMING_SHIFT_MAX = 0.5  # [m] at most (a truck there cannot clear an oncoming car)
+_ONCOMING_RAMP = 10.0  # [m] the shift comes in and goes out over this at the edge's ends
 
 
 @dataclass(frozen=True)
@@ -75,13 +83,17 @@ def check_speed(what: str, speed: float, limit: float, margin: float) -> None:
 def before_u_turn(net, edges: tuple[str, ...]) -> tuple[tuple[str, ...], str]:
     """(the route's edges up to its first U-turn, the junction it turns back at; "" when
     it does not). A U-turn is an edge followed by one back between the same two
-    junctions (SUMO's turnaround): a reference line cannot follow a turn on the spot, so
-    the stack drives to it and gives the vehicle back to SUMO there (on a generated
-    random network such a route stood 14 m before its turn for good)."""
+    junctions, or by one SUMO reaches only through turnaround connections (one back to
+    a different junction): a reference line cannot follow a turn on the spot, so the
+    stack drives to it and gives the vehicle back to SUMO there (on a generated random
+    network such a route stood 14 m before its turn for good)."""
     for k in range(1, len(edges)):
         a, b = net.getEdge(edges[k - 1]), net.getEdge(edges[k])
         here, came_from = a.getToNode().getID(), a.getFromNode().getID()
-        if b.getFromNode().getID() == here and b.getToNode().getID() == came_from:
+        links = a.getConnections(b)
+        if (b.getFromNode().getID() == here and b.getToNode().getID() == came_from) or (
+            links and all(c.getDirection() in _TURNAROUNDS for c in links)
+        ):
             return edges[:k], here
     return edges, ""
 
@@ -238,12 +250,18 @@ def _project_shape(line, shape, s_lo, s_hi, residual) -> tuple[np.ndarray, np.nd
 
 
 def route_geometry(
-    net, edge_ids: list[str], vclass: str = "passenger", max_curvature: float = np.inf
+    net,
+    edge_ids: list[str],
+    vclass: str = "passenger",
+    max_curvature: float = np.inf,
+    vehicle_width: float = 0.0,
 ) -> RouteGeometry:
     """Reference line, lane layout and corridor along ``edge_ids`` (in order).
 
     ``max_curvature`` [1/m]: the line bends no tighter where the smoothing box allows
-    (the ego's steering limit with a margin; see ``geometry.smoothing``)."""
+    (the ego's steering limit with a margin; see ``geometry.smoothing``).
+    ``vehicle_width`` [m]: a lane too close to its street's oncoming lane for two cars
+    of this width has its centre moved away from it (``_ONCOMING_CLEARANCE``)."""
     edges, ids = [], []
     for eid in edge_ids:
         if not net.hasEdge(eid):
@@ -301,6 +319,7 @@ def route_geometry(
     stops: list[list[float]] = [[] for _ in range(n_idx)]  # [m] where each lane stops serving
     junctions: list[tuple] = []
     stretches: list[CorridorLane] = []
+    shift = np.zeros_like(C)  # [m] lanes' centres moved off an oncoming lane, per row
     for i, lanes in enumerate(edges):
         s_mid = edge_start_raw[i] * scale
         length = max(lane.getLength() for lane in lanes)
@@ -314,6 +333,7 @@ def route_geometry(
             last = math.inf if i + 1 == len(edges) else s[-1] - 0.5 * _SPACING
             rows = (grid >= first) & (grid <= last)
             C[rows, k] = np.interp(grid[rows], s, d)
+            _away_from_oncoming(lane, vehicle_width, grid, s, shift[:, k])
             W[rows, k] = lane.getWidth()
             V[rows, k] = lane.getSpeed()
             edge_of_row[rows] = i
@@ -329,11 +349,42 @@ def route_geometry(
         stretches += _feeder_stretches(net, edges, index, i, stretches, set(ids))
     _fill_junctions(grid, C, W, V, junctions)
     _bridge_junctions(C, W, V)
+    C += shift
     E = _route_ends(grid, C, stops, line.length)
     sections = _sections(grid, C, W, V, E, [ids[i] for i in edge_of_row])
     return RouteGeometry(
         line, LaneLayout(sections), tuple(ids), speed_limit(net, ids, vclass), Corridor(stretches)
     )
+
+
+def _away_from_oncoming(lane, width: float, grid: np.ndarray, s: np.ndarray,
+                        shift: np.ndarray) -> None:  # fmt: skip
+    """Move ``lane`` (its shape spans ``s`` on the line) away from the nearest lane of its
+    street's other direction where the two are closer than two cars of ``width`` and
+    the clearance: in place in ``shift`` (its column of the rows ``grid``), in full along
+    the lane and tapered to nothing over ``_ONCOMING_RAMP`` beyond its ends (a car waiting
+    at the junction keeps clear too; the largest of two lanes' shifts holds)."""
+    edge = lane.getEdge()
+    back = [e for e in edge.getToNode().getOutgoing() if e.getToNode() is edge.getFromNode()
+            and e.getFunction() != "internal"]  # fmt: skip
+    if width <= 0.0 or not back:
+        return
+    geo = sumolib.geomhelper
+    shape = lane.getShape()
+    mid = geo.positionAtShapeOffset(shape, 0.5 * geo.polyLength(shape))
+    gap, oncoming = min(((geo.distancePointToPolygon(mid, o.getShape()), o)
+                         for e in back for o in e.getLanes()), key=lambda g: g[0])  # fmt: skip
+    amount = min(width + _ONCOMING_CLEARANCE - gap, _ONCOMING_SHIFT_MAX)
+    if amount <= 0.0:
+        return
+    # the side it lies on: the cross product of our heading with the way to it
+    a, b = np.asarray(shape[0], float), np.asarray(shape[-1], float)
+    other = oncoming.getShape()
+    rel = np.asarray(geo.positionAtShapeOffset(other, 0.5 * geo.polyLength(other))) - mid
+    left = (b - a)[0] * rel[1] - (b - a)[1] * rel[0] > 0.0
+    beyond = np.maximum(np.maximum(s[0] - grid, grid - s[-1]), 0.0)
+    here = (-amount if left else amount) * np.clip(1.0 - beyond / _ONCOMING_RAMP, 0.0, 1.0)
+    shift[:] = np.where(np.abs(here) > np.abs(shift), here, shift)
 
 
 def _window(s):
