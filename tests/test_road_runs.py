@@ -153,3 +153,17 @@ def test_meeting_oncoming_cars_on_a_narrow_two_way_street(tmp_path):
     assert summary["collisions"] == 0
     traffic = pd.read_parquet(tmp_path / "out" / "traffic.parquet")
     assert set(traffic["id"].astype(str)) >= {"on0", "on1", "on2"}  # all three were met
+
+
+@pytest.mark.parametrize("ego", ["5", "15"])
+def test_an_osm_town_with_narrow_two_way_streets(tmp_path, ego):
+    """tests/data/roads/osm_streets (``tools/build_osm_streets.py``): a synthetic extract
+    converted as OSM Web Wizard does (gzipped network, trips, turnarounds everywhere),
+    its residential streets tagged lanes=1 for both directions. These two of its
+    vehicles met two oncoming cars each head-on at 25-28 m/s while centred in their
+    1.6 m lanes; keeping right, they complete their routes untouched."""
+    summary = run(RunRequest(sumocfg=ROADS / "osm_streets" / "osm.sumocfg",
+                             out_dir=tmp_path / "out", ego_id=ego,
+                             desired_speed_from_sumo=True))  # fmt: skip
+    _completed_without_fault(summary)
+    assert summary["collisions"] == 0
