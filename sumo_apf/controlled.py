@@ -102,14 +102,15 @@ class DriveSetup:
     seed: int
     where: str  # names the run in messages (its .sumocfg)
     desired_speed_from_sumo: bool = False
-    # (edges, vclass, curvature, width) -> RouteGeometry
+    # (edges, vclass, curvature, width, U-turn edge) -> RouteGeometry
     routes: dict = field(default_factory=dict)
 
-    def route(self, edges: tuple[str, ...], vclass: str, curvature: float,
-              width: float) -> RouteGeometry:  # fmt: skip
-        key = (edges, vclass, curvature, width)
+    def route(self, edges: tuple[str, ...], vclass: str, curvature: float, width: float,
+              turn_to: str = "") -> RouteGeometry:  # fmt: skip
+        key = (edges, vclass, curvature, width, turn_to)
         if key not in self.routes:
-            self.routes[key] = route_geometry(self.net, list(edges), vclass, curvature, width)
+            self.routes[key] = route_geometry(self.net, list(edges), vclass, curvature, width,
+                                              turn_to)  # fmt: skip
         return self.routes[key]
 
 
@@ -184,10 +185,12 @@ class ControlledVehicle:
         vtype = bridge.ego_vtype()
         cfg = dataclasses.replace(cfg, vehicle=sized_like(cfg.vehicle, vtype, vid))
         bridge.vehicle = cfg.vehicle
-        edges, self.turns_back_at = before_u_turn(setup.net, tuple(api.vehicle.getRoute(vid)))
+        full_route = tuple(api.vehicle.getRoute(vid))
+        edges, self.turns_back_at = before_u_turn(setup.net, full_route)
+        self.turn_to = full_route[len(edges)] if self.turns_back_at else ""
         self._check_route_ahead(setup.where, cfg, edges[-1])
         curvature = steerable_curvature(cfg.vehicle, cfg.road)
-        route = setup.route(edges, vtype.vclass, curvature, cfg.vehicle.width)
+        route = setup.route(edges, vtype.vclass, curvature, cfg.vehicle.width, self.turn_to)
         if setup.desired_speed_from_sumo:
             cfg = _own_speed(cfg, bridge.own_speed(route.speed_limit))
         # SUMO's own speed (its speedFactor on the limits) and SUMO's own driving need no
@@ -217,6 +220,7 @@ class ControlledVehicle:
             "depart_time_s": t0,
             "route_edges": list(route.edge_ids),  # those driven: up to a U-turn, if any
             "u_turn_junction": self.turns_back_at or None,
+            "u_turn_edge": self.turn_to or None,  # the edge it turns back onto
             "route_length_m": line.length,
             "ego_vehicle": vtype.summary(cfg.vehicle),
             "reference_max_curvature_1pm": curvature,

@@ -66,7 +66,8 @@ def run_geometry(summary: dict) -> RouteGeometry:
     vclass = summary.get("ego_vehicle", {}).get("vclass", "passenger")
     kappa = summary.get("reference_max_curvature_1pm", np.inf)
     width = summary.get("config", {}).get("vehicle", {}).get("width", 0.0)
-    return route_geometry(net, summary["route_edges"], vclass, kappa, width)
+    turn_to = summary.get("u_turn_edge") or ""
+    return route_geometry(net, summary["route_edges"], vclass, kappa, width, turn_to)
 
 
 @dataclass(frozen=True)

@@ -157,13 +157,50 @@ def test_meeting_oncoming_cars_on_a_narrow_two_way_street(tmp_path):
 
 @pytest.mark.parametrize("ego", ["5", "15"])
 def test_an_osm_town_with_narrow_two_way_streets(tmp_path, ego):
-    """tests/data/roads/osm_streets (``tools/build_osm_streets.py``): a synthetic extract
+    """tests/data/osm_streets (``tools/build_osm_streets.py``): a synthetic extract
     converted as OSM Web Wizard does (gzipped network, trips, turnarounds everywhere),
     its residential streets tagged lanes=1 for both directions. These two of its
     vehicles met two oncoming cars each head-on at 25-28 m/s while centred in their
     1.6 m lanes; keeping right, they complete their routes untouched."""
-    summary = run(RunRequest(sumocfg=ROADS / "osm_streets" / "osm.sumocfg",
+    summary = run(RunRequest(sumocfg=ROADS.parent / "osm_streets" / "osm.sumocfg",
                              out_dir=tmp_path / "out", ego_id=ego,
                              desired_speed_from_sumo=True))  # fmt: skip
     _completed_without_fault(summary)
     assert summary["collisions"] == 0
+
+
+def test_a_u_turn_is_handed_to_sumo_in_its_lane_at_its_speed(tmp_path):
+    """A 3-lane street driven to its end and back (AB BC CB BA); netconvert builds the
+    turnaround from the left lane only. The ego, departing in the right lane, is handed
+    to SUMO at the turn in the left lane at SUMO's turning speed: before, it arrived in
+    the right lane at its desired 31 m/s, and SUMO stopped it at 31 m/s^2."""
+    import sumolib
+
+    nodes = {"A": 0.0, "B": 600.0, "C": 1200.0}
+    (tmp_path / "n.nod.xml").write_text("<nodes>" + "".join(
+        f'<node id="{k}" x="{x}" y="0"/>' for k, x in nodes.items()) + "</nodes>")  # fmt: skip
+    (tmp_path / "n.edg.xml").write_text("<edges>" + "".join(
+        f'<edge id="{a}{b}" from="{a}" to="{b}" numLanes="3" speed="33"/>'
+        for a, b in ("AB", "BC", "CB", "BA")) + "</edges>")  # fmt: skip
+    net = tmp_path / "n.net.xml"
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "n.nod.xml"),
+                    "-e", str(tmp_path / "n.edg.xml"), "-o", str(net)],
+                   check=True, capture_output=True)  # fmt: skip
+    (tmp_path / "r.rou.xml").write_text(
+        '<routes><vehicle id="ego" depart="0" departLane="0" departSpeed="max">'
+        '<route edges="AB BC CB BA"/></vehicle></routes>')  # fmt: skip
+    (tmp_path / "c.sumocfg").write_text(
+        f'<configuration><input><net-file value="{net}"/><route-files value="r.rou.xml"/>'
+        '</input><time><step-length value="0.2"/></time></configuration>')  # fmt: skip
+    summary = run(RunRequest(sumocfg=tmp_path / "c.sumocfg", out_dir=tmp_path / "out",
+                             desired_speed_from_sumo=True))  # fmt: skip
+    assert summary["ended_by"] == "route turns back here: given back to SUMO"
+    assert summary["u_turn_edge"] == "CB"
+    built = sumolib.net.readNet(str(net), withInternal=True)
+    (link,) = [c for c in built.getEdge("BC").getLane(2).getOutgoing()
+               if c.getTo().getID() == "CB"]  # fmt: skip
+    turn_speed = built.getLane(link.getViaLaneID()).getSpeed()
+    traj = pd.read_parquet(tmp_path / "out" / "trajectory.parquet")
+    last = traj.iloc[-1]
+    assert traj["speed"].max() > 25.0  # it drove at its own speed before the turn
+    assert last["lane"] == 2 and last["speed"] <= turn_speed + 0.5

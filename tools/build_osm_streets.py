@@ -1,4 +1,4 @@
-"""Build tests/data/roads/osm_streets/: a synthetic OpenStreetMap extract converted the
+"""Build tests/data/osm_streets/: a synthetic OpenStreetMap extract converted the
 way OSM Web Wizard converts a real one (gzipped network, trips, its netconvert options).
 
     python tools/build_osm_streets.py [--out DIR]
@@ -22,7 +22,7 @@ from pathlib import Path
 
 import sumolib
 
-OUT = Path(__file__).resolve().parents[1] / "tests" / "data" / "roads" / "osm_streets"
+OUT = Path(__file__).resolve().parents[1] / "tests" / "data" / "osm_streets"
 LAT0, LON0 = 52.50, 13.40  # [deg] where the extract lies (any place would do)
 # OSM Web Wizard's netconvert options for a car-only network
 NETCONVERT = ("--geometry.remove", "--ramps.guess", "--junctions.join", "--tls.guess-signals",

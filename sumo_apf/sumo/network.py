@@ -49,6 +49,8 @@ _SECTION_TOLERANCE = 0.01  # [m] grid rows closer than this are one layout secti
 _ONCOMING_CLEARANCE = 0.1
 _ONCOMING_SHIFT_MAX = 0.5  # [m] at most (a truck there cannot clear an oncoming car)
 _ONCOMING_RAMP = 10.0  # [m] the shift comes in and goes out over this at the edge's ends
+_U_TURN_APPROACH = 5.0  # [m] before a U-turn handed to SUMO: its turning speed holds here
+_U_TURN_LANE_END = 2.0  # [m] a lane without the turnaround ends this far before the turn
 
 
 @dataclass(frozen=True)
@@ -255,13 +257,20 @@ def route_geometry(
     vclass: str = "passenger",
     max_curvature: float = np.inf,
     vehicle_width: float = 0.0,
+    turn_to: str = "",
 ) -> RouteGeometry:
     """Reference line, lane layout and corridor along ``edge_ids`` (in order).
 
     ``max_curvature`` [1/m]: the line bends no tighter where the smoothing box allows
     (the ego's steering limit with a margin; see ``geometry.smoothing``).
     ``vehicle_width`` [m]: a lane too close to its street's oncoming lane for two cars
-    of this width has its centre moved away from it (``_ONCOMING_CLEARANCE``)."""
+    of this width has its centre moved away from it (``_ONCOMING_CLEARANCE``).
+    ``turn_to``: the edge the route turns back onto after its last (``before_u_turn``),
+    where the vehicle is handed to SUMO: the lanes without the turnaround end just
+    before it, and every lane's limit over its last ``_U_TURN_APPROACH`` is the
+    turnaround's (SUMO stopped a car handed over at 31 m/s, in a lane without it, at
+    31 m/s^2)."""
+    turn_lanes = _drivable_lanes(net.getEdge(turn_to), vclass) if turn_to else None
     edges, ids = [], []
     for eid in edge_ids:
         if not net.hasEdge(eid):
@@ -337,9 +346,15 @@ def route_geometry(
             W[rows, k] = lane.getWidth()
             V[rows, k] = lane.getSpeed()
             edge_of_row[rows] = i
-            continues = i + 1 == len(edges) or bool(_connections(lane, edges[i + 1]))
+            if i + 1 < len(edges):
+                continues = bool(_connections(lane, edges[i + 1]))
+            else:
+                continues = turn_lanes is None or bool(_connections(lane, turn_lanes))
+                if turn_lanes is not None:
+                    _approach_u_turn(net, edges[i], turn_lanes, grid, rows, s[-1], V[:, k])
             if not continues:  # the route leaves this lane here (an exit, a turn elsewhere)
-                stops[k].append(float(s[-1]))
+                # (before the line's end, which the route's ends leave out)
+                stops[k].append(float(s[-1]) - (_U_TURN_LANE_END if i + 1 == len(edges) else 0.0))
             stretches.append(CorridorLane(lane.getID(), k, a * _pos_scale(lane, a), s))
         if i + 1 < len(edges):
             inner, shapes = _junction_stretches(net, line, edges, index, i, hi, residual)
@@ -355,6 +370,17 @@ def route_geometry(
     return RouteGeometry(
         line, LaneLayout(sections), tuple(ids), speed_limit(net, ids, vclass), Corridor(stretches)
     )
+
+
+def _approach_u_turn(net, lanes, turn_lanes, grid, rows, end: float, limit) -> None:
+    """Cap ``limit`` (a lane's column of limits) over the last ``_U_TURN_APPROACH`` of the
+    rows ``rows`` before ``end`` [m] at the slowest turnaround lane from ``lanes`` into
+    ``turn_lanes`` (SUMO's turning speed), in place."""
+    speeds = [net.getLane(v).getSpeed() for lane in lanes for c in _connections(lane, turn_lanes)
+              for v, _ in _via_shapes(net, c)]  # fmt: skip
+    if speeds:
+        near = rows & (grid >= end - _U_TURN_APPROACH)
+        limit[near] = np.minimum(limit[near], min(speeds))
 
 
 def _away_from_oncoming(lane, width: float, grid: np.ndarray, s: np.ndarray,
