@@ -169,6 +169,25 @@ def test_an_osm_town_with_narrow_two_way_streets(tmp_path, ego):
     assert summary["collisions"] == 0
 
 
+def _along_x(tmp_path, nodes: dict[str, float], edges: str, routes: str, step: float):
+    """Network (nodes at x, netconvert's defaults), routes and tmp_path/c.sumocfg at
+    ``step`` [s]; returns the network's path."""
+    import sumolib
+
+    (tmp_path / "n.nod.xml").write_text("<nodes>" + "".join(
+        f'<node id="{k}" x="{x}" y="0"/>' for k, x in nodes.items()) + "</nodes>")  # fmt: skip
+    (tmp_path / "n.edg.xml").write_text(f"<edges>{edges}</edges>")
+    net = tmp_path / "n.net.xml"
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "n.nod.xml"),
+                    "-e", str(tmp_path / "n.edg.xml"), "-o", str(net)],
+                   check=True, capture_output=True)  # fmt: skip
+    (tmp_path / "r.rou.xml").write_text(f"<routes>{routes}</routes>")
+    (tmp_path / "c.sumocfg").write_text(
+        f'<configuration><input><net-file value="{net}"/><route-files value="r.rou.xml"/>'
+        f'</input><time><step-length value="{step}"/></time></configuration>')  # fmt: skip
+    return net
+
+
 def test_a_u_turn_is_handed_to_sumo_in_its_lane_at_its_speed(tmp_path):
     """A 3-lane street driven to its end and back (AB BC CB BA); netconvert builds the
     turnaround from the left lane only. The ego, departing in the right lane, is handed
@@ -176,22 +195,11 @@ def test_a_u_turn_is_handed_to_sumo_in_its_lane_at_its_speed(tmp_path):
     the right lane at its desired 31 m/s, and SUMO stopped it at 31 m/s^2."""
     import sumolib
 
-    nodes = {"A": 0.0, "B": 600.0, "C": 1200.0}
-    (tmp_path / "n.nod.xml").write_text("<nodes>" + "".join(
-        f'<node id="{k}" x="{x}" y="0"/>' for k, x in nodes.items()) + "</nodes>")  # fmt: skip
-    (tmp_path / "n.edg.xml").write_text("<edges>" + "".join(
-        f'<edge id="{a}{b}" from="{a}" to="{b}" numLanes="3" speed="33"/>'
-        for a, b in ("AB", "BC", "CB", "BA")) + "</edges>")  # fmt: skip
-    net = tmp_path / "n.net.xml"
-    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "n.nod.xml"),
-                    "-e", str(tmp_path / "n.edg.xml"), "-o", str(net)],
-                   check=True, capture_output=True)  # fmt: skip
-    (tmp_path / "r.rou.xml").write_text(
-        '<routes><vehicle id="ego" depart="0" departLane="0" departSpeed="max">'
-        '<route edges="AB BC CB BA"/></vehicle></routes>')  # fmt: skip
-    (tmp_path / "c.sumocfg").write_text(
-        f'<configuration><input><net-file value="{net}"/><route-files value="r.rou.xml"/>'
-        '</input><time><step-length value="0.2"/></time></configuration>')  # fmt: skip
+    edges = "".join(f'<edge id="{a}{b}" from="{a}" to="{b}" numLanes="3" speed="33"/>'
+                    for a, b in ("AB", "BC", "CB", "BA"))  # fmt: skip
+    net = _along_x(tmp_path, {"A": 0.0, "B": 600.0, "C": 1200.0}, edges,
+                   '<vehicle id="ego" depart="0" departLane="0" departSpeed="max">'
+                   '<route edges="AB BC CB BA"/></vehicle>', 0.2)  # fmt: skip
     summary = run(RunRequest(sumocfg=tmp_path / "c.sumocfg", out_dir=tmp_path / "out",
                              desired_speed_from_sumo=True))  # fmt: skip
     assert summary["ended_by"] == "route turns back here: given back to SUMO"
@@ -204,3 +212,22 @@ def test_a_u_turn_is_handed_to_sumo_in_its_lane_at_its_speed(tmp_path):
     last = traj.iloc[-1]
     assert traj["speed"].max() > 25.0  # it drove at its own speed before the turn
     assert last["lane"] == 2 and last["speed"] <= turn_speed + 0.5
+
+
+def test_a_truck_leaves_two_ending_lanes(tmp_path):
+    """3 -> 2 -> 1 lanes, a 2.4 m wide truck (SUMO's default) departing in the right lane,
+    alone. A lane end's wall spans its lane; the change path had to keep the lateral
+    clearance beyond its line too, which a 2.4 m body centred in the 3.2 m lane beside
+    it never does: the truck stood before the first lane end for good."""
+    _along_x(tmp_path, {"A": 0.0, "B": 500.0, "C": 900.0, "D": 1400.0},
+             '<edge id="e1" from="A" to="B" numLanes="3" speed="19.4"/>'
+             '<edge id="e2" from="B" to="C" numLanes="2" speed="19.4"/>'
+             '<edge id="e3" from="C" to="D" numLanes="1" speed="19.4"/>',
+             '<vType id="truck" vClass="truck" length="12" maxSpeed="25"/>'
+             '<vehicle id="ego" type="truck" depart="0" departLane="0" departSpeed="max">'
+             '<route edges="e1 e2 e3"/></vehicle>', 0.5)  # fmt: skip
+    summary = run(RunRequest(sumocfg=tmp_path / "c.sumocfg", out_dir=tmp_path / "out",
+                             end=150.0, desired_speed_from_sumo=True))  # fmt: skip
+    _completed_without_fault(summary)
+    assert summary["ego_vehicle"]["width_m"] == pytest.approx(2.4)  # sized as SUMO's truck
+    assert summary["lane_changes"] == 2

@@ -59,6 +59,7 @@ _END_SLACK = 1.0
 # must be done before it (``_done_before_a_stop``)
 _STANDING_SPEED = 0.5
 _STAND_TIME = 2.0  # [s] a committed change that keeps the ego standing this long is given up
+_WALL_SLACK = 0.05  # [m] a lane-end wall's clearance stays this short of the ego's room
 _CRAWL_SPEED = 1.0  # [m/s] ... or crawling below this
 
 
@@ -318,9 +319,18 @@ class ApfPlanner:
     def _lane_change_path(self, ego, traffic, leader: Leader, target_lane: int) -> GdmPath | None:
         i = leader.index
         s, d, v = self._to_position(ego, traffic, leader)
-        obstacle = Obstacle(
-            s=s, d=d, length=float(traffic.length[i]), width=float(traffic.width[i]), speed=v,
-        )  # fmt: skip
+        width = float(traffic.width[i])
+        if is_wall(leader.id):
+            # A wall spans its lane: the path keeps lateral_clearance beyond its line only
+            # as far as the ego centred in the target lane can. A 2.4 m truck in a 3.2 m
+            # lane keeps 0.4 m: with 0.5 no path fitted and it stood before every lane
+            # end for good. (A car's 0.5 m stays: 0 let onramp.0 begin its merge from the
+            # end of SUMO's on-ramp into the flow, where it stood across the line for
+            # 90 s and 42 cars ran into it; it had waited 32 s for its gap.)
+            clearance = self.cfg.apf.lateral_clearance
+            room = 0.5 * (float(self.road.layout.width(s, target_lane)) - self.cfg.vehicle.width)
+            width -= 2.0 * (clearance - min(clearance, max(room - _WALL_SLACK, 0.0)))
+        obstacle = Obstacle(s=s, d=d, length=float(traffic.length[i]), width=width, speed=v)
         field = HazardField(self.cfg.apf, self.road.layout, ego.speed, target_lane, (obstacle,))
         slope = float(np.tan(ego.yaw - self.road.line.heading(ego.s)))
         # d'' of the ego's motion: its path curvature less the road's (small angles)
