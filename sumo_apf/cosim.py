@@ -21,7 +21,7 @@ from sumo_apf import metrics
 from sumo_apf.config import SimConfig, default_config, periods_in_plant_steps
 from sumo_apf.controlled import PLANNERS, TRAFFIC_COLUMNS, TRAJECTORY_COLUMNS
 from sumo_apf.errors import InputError, SimulationError
-from sumo_apf.fleet import Fleet, Selection
+from sumo_apf.fleet import CAR_LIKE, Fleet, Selection
 from sumo_apf.outcome import FAILURE_ENDINGS
 from sumo_apf.recorder import prepare_out_dir, write_json
 from sumo_apf.run_summary import COMPLETE_ENDINGS, RUN_ENDINGS, one_named
@@ -135,12 +135,16 @@ def _selection(request: RunRequest) -> Selection:
 
 
 def _check_vtype(api, vtype: str, where) -> None:
-    """Refuse an --ego-type the simulation does not define (before anything is written:
-    such a run would drive nobody)."""
+    """Refuse an --ego-type the simulation does not define, or whose vehicle class the
+    stack does not drive (before anything is written: such a run would drive nobody)."""
     known = api.vehicletype.getIDList()
     if vtype not in known:
         raise InputError(f"{where}: no vType '{vtype}' in the simulation "
                          f"(its vTypes: {', '.join(sorted(known))})")  # fmt: skip
+    vclass = api.vehicletype.getVehicleClass(vtype)
+    if vclass not in CAR_LIKE:
+        raise InputError(f"{where}: vType '{vtype}' is of vClass '{vclass}', which the stack "
+                         "does not drive (road vehicles only: cars, vans, buses, trucks)")
 
 
 def _await_first(api, fleet: Fleet, request: RunRequest, sumo_cfg, end, scripts) -> None:

@@ -11,7 +11,9 @@ from __future__ import annotations
 import dataclasses
 import importlib.metadata
 import math
+import subprocess
 import time
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -130,7 +132,8 @@ def fleet_summary(fleet, status: str, ended_by: str,
         "sumocfg": str(Path(request.sumocfg).resolve()) if request else fleet.setup.where,
         "seed": request.seed if request else fleet.setup.seed,
         "versions": {"sumo": sumo_version(), "sumo_apf": __version__,
-                     "clarabel": importlib.metadata.version("clarabel")},  # fmt: skip
+                     "clarabel": importlib.metadata.version("clarabel"),
+                     **source_revision()},  # fmt: skip
     }
     if _single(fleet):
         out = _one_ego_summary(fleet, head, ended_by, wall)
@@ -138,6 +141,28 @@ def fleet_summary(fleet, status: str, ended_by: str,
         out = _fleet_summary(fleet, head, wall)
     out["timing"] = _fleet_timing(fleet)
     return out
+
+
+@cache
+def source_revision() -> dict:
+    """{"sumo_apf_commit": hash, "sumo_apf_dirty": bool} when the package runs from a git
+    checkout (an editable install: the version alone does not tell two trees apart);
+    {} otherwise (an installed wheel, no git)."""
+    try:
+        # this very tree is tracked (not a wheel's copy in a virtualenv inside some checkout)
+        _git("ls-files", "--error-unmatch", "__init__.py")
+        commit = _git("rev-parse", "HEAD")
+        dirty = bool(_git("status", "--porcelain", "--untracked-files=no", "--", "."))
+    except (OSError, subprocess.SubprocessError):
+        return {}
+    return {"sumo_apf_commit": commit, "sumo_apf_dirty": dirty}
+
+
+def _git(*args: str) -> str:
+    """git's output run in the package's own folder; raises if git fails or is missing."""
+    here = Path(__file__).resolve().parent
+    return subprocess.run(["git", *args], cwd=here, capture_output=True, text=True,
+                          check=True, timeout=10).stdout.strip()  # fmt: skip
 
 
 def _one_ego_summary(fleet, head: dict, ended_by: str, wall: float) -> dict:

@@ -104,6 +104,30 @@ def test_an_ego_type_the_simulation_does_not_define_is_refused(tmp_path, capsys)
     assert not out.exists()
 
 
+def test_an_ego_type_of_a_class_the_stack_does_not_drive_is_refused(tmp_path, capsys):
+    """A bicycle vType: a run would drive none of its vehicles (shares and vTypes take
+    road vehicles only), and exited 0 with nobody driven and no word."""
+    (tmp_path / "r.rou.xml").write_text(
+        '<routes><vType id="bike" vClass="bicycle"/>'
+        '<route id="r" edges="' + _route_of(NETWORKS / "curve.rou.xml") + '"/>'
+        '<vehicle id="b0" type="bike" route="r" depart="0"/></routes>')  # fmt: skip
+    cfg = tmp_path / "c.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{NETWORKS / "curve.net.xml"}"/>'
+                   '<route-files value="r.rou.xml"/></input></configuration>')  # fmt: skip
+    out = tmp_path / "o"
+    refused(capsys, ["run", cfg, "--ego-type", "bike", "--end", "5", "--out", out],
+            "vType 'bike' is of vClass 'bicycle'", "road vehicles only")  # fmt: skip
+    assert not out.exists()
+
+
+def _route_of(routes: Path) -> str:
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(routes).getroot()
+    inner = root.find("vehicle/route")
+    return (inner if inner is not None else root.find("route")).get("edges")
+
+
 # -- a refused run leaves no folder of its own ---------------------------------------------
 
 

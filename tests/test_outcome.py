@@ -234,3 +234,31 @@ def test_outcome_section_in_the_configuration():
         with_overrides(cfg, {"outcome.control_time": -1.0})
     with pytest.raises(ConfigError, match="unknown configuration key"):
         with_overrides(cfg, {"outcome.nope": 1.0})
+
+
+def test_a_run_names_the_source_tree_it_ran_from(tmp_path):
+    """A summary's versions name the commit (and whether the tree had changes) when the
+    package runs from a git checkout, where the version number alone does not tell two
+    trees apart; a copy outside git names none."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import sumo_apf
+    from sumo_apf.run_summary import source_revision
+
+    here = Path(sumo_apf.__file__).resolve().parent
+    tracked = subprocess.run(["git", "ls-files", "--error-unmatch", "__init__.py"], cwd=here,
+                             capture_output=True, check=False).returncode == 0  # fmt: skip
+    if tracked:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True,
+                              text=True, check=True).stdout.strip()  # fmt: skip
+        assert source_revision()["sumo_apf_commit"] == head
+    else:
+        assert source_revision() == {}
+    shutil.copytree(here, tmp_path / "sumo_apf")
+    probe = "from sumo_apf.run_summary import source_revision as r; print(r())"
+    out = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True,
+                         text=True, check=True).stdout.strip()  # fmt: skip
+    assert out == "{}"
