@@ -252,3 +252,33 @@ def test_the_bound_held_turns_the_nonlinear_plant_inside_the_friction_circle(spe
     assert 0.75 * MU_G < ay < CFG.mpc.steer_friction_share * MU_G
     assert abs(state.yaw_rate) * state.vx == pytest.approx(ay, rel=0.02)  # steady: v r = a_y
     assert state.vx == pytest.approx(speed, rel=0.05)
+
+
+def test_steering_back_while_braking_stays_inside_the_friction_circle():
+    """An abandoned lane change at 28 m/s: the path is back on the old lane's centre,
+    1.2 m to the right, and the emergency layer brakes at mu g for 1 s (the command's
+    force replaced, as ``control/emergency.py`` does). The steering is bounded by what
+    the friction circle leaves beside the braking force, so the car keeps its tyres:
+    bounded at mu g alone it slid at 0.22 rad (three such cars spun on SUMO's ramp)."""
+    line = _line("straight")
+    ref = ReferenceTrajectory.from_frenet(line, np.arange(0.0, line.length, 1.0), 0.0, 28.0)
+    x, y = line.to_cartesian(S0, 1.2)
+    plant = EgoPlant(VEH, CFG.plant, EgoPlant.initial_state(VEH, float(x), float(y), 0.0, 28.0))
+    tracker = Tracker.of(CFG, line)
+    dt = CFG.timing.controller_dt
+    share = CFG.mpc.steer_friction_share
+    slip = []
+    for k in range(round(6.0 / dt)):
+        st = plant.state
+        s_ego, d_ego = (float(v) for v in line.to_frenet(st.x, st.y))
+        step = tracker.step(st, s_ego, d_ego, ref)
+        left = math.sqrt(max(MU_G**2 - (st.force / VEH.mass) ** 2, 0.0))
+        bound = math.atan(VEH.wheelbase * share * left / st.vx**2)
+        bound = min(bound + understeer_gradient(VEH) * share * left, VEH.max_steer)
+        assert abs(step.command.steer) <= bound + TOL
+        force = -MU_G * VEH.mass if k * dt < 1.0 else step.command.force
+        for _ in range(round(dt / CFG.timing.plant_dt)):
+            slip.append(abs(plant.step(ActuatorCommand(step.command.steer, force),
+                                       CFG.timing.plant_dt).slip_angle))  # fmt: skip
+    assert max(slip) < 0.15  # [rad]
+    assert abs(float(line.to_frenet(plant.state.x, plant.state.y)[1])) < 0.1  # back on it

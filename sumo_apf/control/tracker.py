@@ -9,9 +9,13 @@ Recovery from a large error (issue 12; tests/test_tracker_recovery.py). Two thin
 the linear MPC in the regime it was tuned for:
 
 - Steering bounded by friction: |delta| <= ``bicycle.friction_steer_limit`` at the
-  current speed for ``mpc.steer_friction_share`` of mu g (the actuator's ``max_steer``
-  still bounds it). Without it the MPC, whose linear tyres have no friction limit, asks
-  for 0.5 rad at 30 m/s from a 2 m / 0.3 rad error and spins the car.
+  current speed for ``mpc.steer_friction_share`` of what the friction circle leaves
+  beside the longitudinal force applied, sqrt((mu g)^2 - (F_x / m)^2) (the actuator's
+  ``max_steer`` still bounds it). Without it the MPC, whose linear tyres have no
+  friction limit, asks for 0.5 rad at 30 m/s from a 2 m / 0.3 rad error and spins the
+  car; bounded at mu g alone, three cars braking at the emergency layer's mu g while
+  they steered back out of an abandoned lane change spun at 12-21 m/s (SUMO's ramp,
+  50 % driven, seed 1; none with the circle).
 - A saturated lateral error: the MPC sees the path's offset e as E tanh(e / E),
   E = ``mpc.approach_lateral_error``: within 3 % of e up to 0.3 E, never more than E.
   From further off the ego closes in at the bounded heading with which the MPC closes
@@ -127,14 +131,20 @@ class Tracker:
         self._steps = np.arange(1, mpc.horizon + 1) * dt
         self._steer_cmd = 0.0
         self.failures = 0
-        # [m/s^2] the steady lateral acceleration the steering bound allows
-        self._lateral_accel_limit = mpc.steer_friction_share * vehicle.friction * GRAVITY
+        self._grip = vehicle.friction * GRAVITY  # [m/s^2] the friction circle's radius
 
     @classmethod
     def of(cls, cfg: SimConfig, line: ReferenceLine) -> Tracker:
         """The tracker a run's configuration asks for."""
         return cls(line, cfg.vehicle, cfg.mpc, cfg.longitudinal, cfg.timing.controller_dt,
                    cfg.fallback.brake_decel, cfg.qp)  # fmt: skip
+
+    def _lateral_grip(self, state: PlantState) -> float:
+        """[m/s^2] the steady lateral acceleration the steering bound allows: a share of
+        what the friction circle leaves beside the longitudinal force the car applies."""
+        along = state.force / self.vehicle.mass
+        left = math.sqrt(max(self._grip * self._grip - along * along, 0.0))
+        return self.params.steer_friction_share * left
 
     def step(self, state: PlantState, s: float, d: float, ref: ReferenceTrajectory) -> TrackingStep:
         """One controller tick for the ego at Frenet (s, d) with plant state ``state``."""
@@ -166,7 +176,7 @@ class Tracker:
             # the yaw of a car whose CG follows the path: its heading less the body slip
             psi_ref=wrap_angle(ayaw - theta)
             - steady_state_sideslip(self.vehicle, state.vx, akappa),
-            steer_limit=friction_steer_limit(self.vehicle, state.vx, self._lateral_accel_limit),
+            steer_limit=friction_steer_limit(self.vehicle, state.vx, self._lateral_grip(state)),
         )
         lateral = self.mpc.step(problem)
         self._steer_cmd = lateral.steer
