@@ -188,11 +188,12 @@ def _along_x(tmp_path, nodes: dict[str, float], edges: str, routes: str, step: f
     return net
 
 
-def test_a_u_turn_is_handed_to_sumo_in_its_lane_at_its_speed(tmp_path):
+def test_a_u_turn_is_handed_to_sumo_at_its_turning_speed(tmp_path, capfd):
     """A 3-lane street driven to its end and back (AB BC CB BA); netconvert builds the
     turnaround from the left lane only. The ego, departing in the right lane, is handed
-    to SUMO at the turn in the left lane at SUMO's turning speed: before, it arrived in
-    the right lane at its desired 31 m/s, and SUMO stopped it at 31 m/s^2."""
+    to SUMO at the turn at SUMO's turning speed, and SUMO takes it from there without
+    an emergency stop: before, it arrived at its desired 31 m/s, and SUMO stopped it at
+    31 m/s^2 for want of a connection."""
     import sumolib
 
     edges = "".join(f'<edge id="{a}{b}" from="{a}" to="{b}" numLanes="3" speed="33"/>'
@@ -209,9 +210,9 @@ def test_a_u_turn_is_handed_to_sumo_in_its_lane_at_its_speed(tmp_path):
                if c.getTo().getID() == "CB"]  # fmt: skip
     turn_speed = built.getLane(link.getViaLaneID()).getSpeed()
     traj = pd.read_parquet(tmp_path / "out" / "trajectory.parquet")
-    last = traj.iloc[-1]
     assert traj["speed"].max() > 25.0  # it drove at its own speed before the turn
-    assert last["lane"] == 2 and last["speed"] <= turn_speed + 0.5
+    assert traj["speed"].iloc[-1] <= turn_speed + 0.5
+    assert "emergency" not in capfd.readouterr().err  # SUMO's own warnings
 
 
 def test_a_truck_leaves_two_ending_lanes(tmp_path):

@@ -50,7 +50,6 @@ _ONCOMING_CLEARANCE = 0.1
 _ONCOMING_SHIFT_MAX = 0.5  # [m] at most (a truck there cannot clear an oncoming car)
 _ONCOMING_RAMP = 10.0  # [m] the shift comes in and goes out over this at the edge's ends
 _U_TURN_APPROACH = 5.0  # [m] before a U-turn handed to SUMO: its turning speed holds here
-_U_TURN_LANE_END = 2.0  # [m] a lane without the turnaround ends this far before the turn
 
 
 @dataclass(frozen=True)
@@ -266,10 +265,11 @@ def route_geometry(
     ``vehicle_width`` [m]: a lane too close to its street's oncoming lane for two cars
     of this width has its centre moved away from it (``_ONCOMING_CLEARANCE``).
     ``turn_to``: the edge the route turns back onto after its last (``before_u_turn``),
-    where the vehicle is handed to SUMO: the lanes without the turnaround end just
-    before it, and every lane's limit over its last ``_U_TURN_APPROACH`` is the
-    turnaround's (SUMO stopped a car handed over at 31 m/s, in a lane without it, at
-    31 m/s^2)."""
+    where the vehicle is handed to SUMO: every lane's limit over its last
+    ``_U_TURN_APPROACH`` is the turnaround's, so SUMO gets it at its turning speed
+    (handed over at 31 m/s in a lane without the turnaround, SUMO stopped a car at
+    31 m/s^2). The lane is SUMO's to choose from there: a change of the stack's own to
+    the turnaround's lane would be one more forced merge right before the hand-back."""
     turn_lanes = _drivable_lanes(net.getEdge(turn_to), vclass) if turn_to else None
     edges, ids = [], []
     for eid in edge_ids:
@@ -346,15 +346,11 @@ def route_geometry(
             W[rows, k] = lane.getWidth()
             V[rows, k] = lane.getSpeed()
             edge_of_row[rows] = i
-            if i + 1 < len(edges):
-                continues = bool(_connections(lane, edges[i + 1]))
-            else:
-                continues = turn_lanes is None or bool(_connections(lane, turn_lanes))
-                if turn_lanes is not None:
-                    _approach_u_turn(net, edges[i], turn_lanes, grid, rows, s[-1], V[:, k])
+            continues = i + 1 == len(edges) or bool(_connections(lane, edges[i + 1]))
             if not continues:  # the route leaves this lane here (an exit, a turn elsewhere)
-                # (before the line's end, which the route's ends leave out)
-                stops[k].append(float(s[-1]) - (_U_TURN_LANE_END if i + 1 == len(edges) else 0.0))
+                stops[k].append(float(s[-1]))
+            if i + 1 == len(edges) and turn_lanes is not None:
+                _approach_u_turn(net, edges[i], turn_lanes, grid, rows, s[-1], V[:, k])
             stretches.append(CorridorLane(lane.getID(), k, a * _pos_scale(lane, a), s))
         if i + 1 < len(edges):
             inner, shapes = _junction_stretches(net, line, edges, index, i, hi, residual)
