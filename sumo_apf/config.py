@@ -317,6 +317,10 @@ class RoadParams:
     merge_time_headway: float = 0.7
     merge_standstill: float = 2.0  # [m] ... plus this (SUMO's minGap is 2.5 m)
     stop_line_margin: float = 1.0  # [m] a red light's wall stands this far before the line
+    # giving way at a link without right of way (planning/junction_gaps.py): the ego
+    # crosses speeding up at this [m/s^2] (a driver pulling out; SUMO's cars 2.6) ...
+    junction_accel: float = 1.5
+    junction_gap: float = 1.0  # [s] ... with this to every foe (SUMO's jmTimegapMinor)
     # [s] within speed x this x the changes needed of its end, the ego never changes away
     # from the lanes the route needs (SUMO's LC2013 urgency scale)
     urgency_time: float = 10.0
@@ -517,6 +521,7 @@ def _validate(cfg: SimConfig) -> None:
             "amber_decel",
             "steer_rate_share",
             "steer_curvature_share",
+            "junction_accel",
         ),
         "outcome": ("off_road_lane_share", "side_slip_limit", "speed_floor"),
     }

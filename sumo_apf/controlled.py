@@ -41,6 +41,7 @@ from sumo_apf.recorder import ColumnLog
 from sumo_apf.run_summary import U_TURN_ENDING
 from sumo_apf.sensing import make_perception, perception_summary, planner_view
 from sumo_apf.sumo.bridge import SumoBridge, sized_like
+from sumo_apf.sumo.junctions import JunctionFoes
 from sumo_apf.sumo.network import RouteGeometry, before_u_turn, check_speed, route_geometry
 
 TRAJECTORY_COLUMNS = {
@@ -104,6 +105,12 @@ class DriveSetup:
     desired_speed_from_sumo: bool = False
     # (edges, vclass, curvature, width, U-turn edge) -> RouteGeometry
     routes: dict = field(default_factory=dict)
+    junctions: JunctionFoes | None = None  # built at the first vehicle that needs it
+
+    def junction_foes(self) -> JunctionFoes:
+        if self.junctions is None:
+            self.junctions = JunctionFoes(self.net)
+        return self.junctions
 
     def route(self, edges: tuple[str, ...], vclass: str, curvature: float, width: float,
               turn_to: str = "") -> RouteGeometry:  # fmt: skip
@@ -237,12 +244,25 @@ class ControlledVehicle:
         self.ticks = 0
         self.pose = pose
         self.s, self.d = self.frenet(pose.x, pose.y)
-        self.traffic = place_on_road(bridge.detections(), line, layout, route.corridor, self.s)
+        det = bridge.detections()
+        self.traffic = place_on_road(det, line, layout, route.corridor, self.s)
         self._log_traffic(t0)  # what the first ticks see, for the metrics
         self._front = cfg.vehicle.cg_to_front
         self.signals = bridge.next_signals(self.s + self._front, cfg.ego.perception_range)
+        self.junctions = setup.junction_foes() if setup.planner != "sumo" else None
+        self.yields = self._yields(det, pose.speed)
         self.passed = SignalPasses()
         self.sensing = make_perception(cfg, perception_seed, line, layout)  # None: truth
+
+    def _yields(self, det, speed: float) -> tuple:
+        """The links ahead where the ego must give way now (``sumo/junctions.py``)."""
+        if self.junctions is None:  # SUMO drives: its own junction model
+            return ()
+        cfg = self.cfg
+        return self.junctions.stop_lines(
+            self.api, self.vid, self.s + self._front, speed, det, cfg.vehicle.length, cfg.road,
+            cfg.ego.perception_range, cfg.ego.desired_speed,
+        )
 
     def _check_route_ahead(self, where: str, cfg: SimConfig, last_edge: str) -> None:
         """Refuse a route too short to drive on: at least _MIN_ROUTE_AHEAD and the
@@ -269,7 +289,8 @@ class ControlledVehicle:
         clock = self.clock
         clock.start()
         seen = planner_view(self.sensing, self.api.simulation.getTime(), self.pose, self.traffic)
-        self.ego.advance(seen.on_corridor(), self.signals)
+        stop_lines = tuple(sorted(self.signals + self.yields, key=lambda line: line[1]))
+        self.ego.advance(seen.on_corridor(), stop_lines)
         clock.lap("ego")
         self.ego.write_back(self.bridge)
         clock.lap("sumo_io")
@@ -288,11 +309,11 @@ class ControlledVehicle:
         perceived = self.traffic.ids
         route = self.route
         self.s, self.d = s, d = self.frenet(pose.x, pose.y)
-        self.traffic = place_on_road(
-            self.bridge.detections(), route.line, route.layout, route.corridor, s
-        )
+        det = self.bridge.detections()
+        self.traffic = place_on_road(det, route.line, route.layout, route.corridor, s)
         self.signals = self.bridge.next_signals(s + self._front, self.cfg.ego.perception_range)
         self.passed.update(t, s + self._front, self.signals)
+        self.yields = self._yields(det, pose.speed)
         clock.lap("perception")
         self._log_traffic(t)
         clock.lap("logging")

@@ -71,7 +71,15 @@ class Neighbours(_Vehicles):
 
     def on_corridor(self) -> Neighbours:
         """The vehicles on the ego's lanes (what the planner plans against)."""
-        keep = self.lane >= 0
+        return self._only(self.lane >= 0)
+
+    def without(self, ids: frozenset[str]) -> Neighbours:
+        """These vehicles but those of ``ids``."""
+        if not ids:
+            return self
+        return self._only(np.array([v not in ids for v in self.ids], dtype=bool))
+
+    def _only(self, keep: np.ndarray) -> Neighbours:
         if keep.all():
             return self
         idx = np.flatnonzero(keep)

@@ -232,3 +232,22 @@ def test_a_truck_leaves_two_ending_lanes(tmp_path):
     _completed_without_fault(summary)
     assert summary["ego_vehicle"]["width_m"] == pytest.approx(2.4)  # sized as SUMO's truck
     assert summary["lane_changes"] == 2
+
+
+def test_an_ego_on_the_minor_road_gives_way_to_a_platoon(tmp_path):
+    """A platoon on the major road (10 cars 1.2 s apart) reaches the junction with the ego:
+    it stops before the junction and crosses behind the last car, as SUMO's own driver
+    does (arrived 55.0 s); no car of the platoon brakes for it. Driven through without
+    giving way it crossed 0.5 s (2-D TTC) before a car that braked at 9 m/s^2."""
+    summary, traj = _run(tmp_path, "priority_cross/priority_cross.sumocfg")
+    _completed_without_fault(summary)
+    assert summary["collisions"] == 0 and summary["junction_conflicts"] == 0
+    stood = traj[traj["speed"] < 0.3]
+    assert len(stood) * 0.02 > 3.0  # it waited
+    assert stood["x"].max() < -5.0  # before the junction box (the crossing is at x = 0)
+    assert traj["ttc_2d_s"].min() > 2.0
+    traffic = pd.read_parquet(tmp_path / "out" / "traffic.parquet")
+    platoon = traffic[traffic["id"].astype(str).str.startswith("platoon")]
+    assert platoon["id"].nunique() == 10
+    assert platoon["accel"].min() > -4.6  # none brakes harder than it would anyway
+    assert traj["t"].max() < 60.0  # crossed once the platoon had passed

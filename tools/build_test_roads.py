@@ -29,6 +29,8 @@ Roads (lane width 3.5 m; 0 = rightmost lane, as in SUMO):
                   leaving from a 150 m deceleration lane further on.
 * grid_signals    netgenerate 3x3 grid with traffic lights at the nine crossings.
 * spider_signals  netgenerate spider (5 arms, 3 circles) with traffic lights.
+* priority_cross  a one-lane minor road crossing a major one (priority junction), a
+                  platoon on the major road arriving with the ego.
 """
 
 from __future__ import annotations
@@ -399,6 +401,17 @@ def build_accel_lane_exit(name: str, work: Path) -> None:
                             "con": connections_xml(conns)})  # fmt: skip
 
 
+def build_priority_cross(name: str, work: Path) -> None:
+    # A minor road (west-east) crosses a major one (south-north) at a priority junction;
+    # straight on only, so no car of the major road enters the ego's.
+    nodes = {"W": (-340, 0, "priority"), "C": (0, 0, "priority"), "E": (200, 0, "priority"),
+             "S": (0, -300, "priority"), "N": (0, 200, "priority")}  # fmt: skip
+    edges = [edge("WC", "W", "C", 1, 13.89, priority=1), edge("CE", "C", "E", 1, 13.89, priority=1),
+             edge("SC", "S", "C", 1, 13.89, priority=3), edge("CN", "C", "N", 1, 13.89, priority=3)]
+    netconvert(name, work, {"nod": nodes_xml(nodes), "edg": edges_xml(edges),
+                            "con": connections_xml([("WC", 0, "CE", 0), ("SC", 0, "CN", 0)])})
+
+
 MAIN = "m0 m1 m2 m3 m4"
 RING_LAP = ("r0", "r1", "r2", "r3")
 
@@ -444,6 +457,14 @@ ROADS = (
                  followers(MAIN, [0, 1]) + route("ramp_route", "ramp m1 m2 m3 m4")
                  + flow("onramp", "slow", "ramp_route", 4, 124, 180, 0))),
          {"m0": 2, "m1": 3, "m2": 2, "m3": 3, "m4": 2, "ramp": 1, "off": 1}),
+    # Ego: east on the minor road; a platoon on the major road (9 cars 1.2 s apart, at
+    # its limit) reaches the junction just after the ego would: the ego gives way.
+    Road("priority_cross", build_priority_cross,
+         (Config("priority_cross", ("WC", "CE"), 0, 13.0,
+                 route("major", "SC CN")
+                 + '    <flow id="platoon" type="ego_type" route="major" begin="0" end="11" '
+                   'period="1.2" departPos="base" departSpeed="max"/>\n', signals=1),),
+         {"WC": 1, "CE": 1, "SC": 1, "CN": 1}),
     # Ego: east on row 1 through A1 and B1, left at C1, right at C2: four signals.
     Road("grid_signals", build_grid_signals,
          (Config("grid_signals", ("left1A1", "A1B1", "B1C1", "C1C2", "C2right2"), 0, 12.0,

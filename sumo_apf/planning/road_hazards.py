@@ -12,6 +12,11 @@ A red light on the route ahead is a stop line: walls across every lane at the li
 the ego follows them to a stop and drives on when they go at green. An amber light is
 a stop line only when the ego can stop before it within ``amber_decel``; otherwise it
 drives on (the dilemma zone), and that decision holds until it has passed the signal.
+
+A link without right of way where the ego cannot cross between the foes that have
+priority (``junction_gaps``, ``sumo/junctions.py``) is a stop line like an amber light:
+the ego stops before it where it can within ``amber_decel`` and goes on once the gap
+test passes; one it can no longer stop for comfortably it has committed to.
 """
 
 from __future__ import annotations
@@ -29,6 +34,8 @@ WALL_PREFIX = "lane-end:"
 SIGNAL_PREFIX = "signal:"
 RED_STATES = frozenset("rRu")  # SUMO link states that mean stop (u: red-amber)
 _AMBER = frozenset("yY")
+YIELD = "yield"  # the state of a link where the ego must give way now (sumo/junctions.py)
+YIELD_PREFIX = "yield:"
 _WALL_LENGTH = 0.1  # [m] along s: a line across the lane
 
 
@@ -104,28 +111,33 @@ class SignalPolicy:
         layout: LaneLayout,
         ego_front_s: float,
         speed: float,
-        signals: tuple[tuple[str, float, str], ...],
+        signals: tuple[tuple, ...],
         traffic: Neighbours,
     ) -> Neighbours:
         """``traffic`` with walls at the stop lines of ``signals``: (id, s [m] of the stop
-        line, SUMO link state) each, ordered along the route."""
-        ahead = {sid for sid, _, _ in signals}
+        line, SUMO link state) each, ordered along the route; a YIELD line's fourth item
+        is the ids of the foes it gives way to, which leave ``traffic`` while its wall
+        stands (placed in the ego's lane where they would enter, they stood before the
+        line as leaders that hid it)."""
+        ahead = {sid for sid, *_ in signals}
         self._going &= ahead  # passed signals are forgotten
-        rows, ids = [], []
-        for sid, s_stop, state in signals:
+        rows, ids, given_way_to = [], [], set()
+        for sid, s_stop, state, *foes in signals:
             if sid in self._going:
                 continue
-            if state in _AMBER:
+            if state in _AMBER or state == YIELD:
                 room = s_stop - ego_front_s - self.params.stop_line_margin
                 if room <= 0.0 or speed**2 / (2.0 * room) > self.params.amber_decel:
                     self._going.add(sid)  # cannot stop comfortably: drive on
                     continue
             elif state not in RED_STATES:
                 continue
+            if foes:
+                given_way_to.update(foes[0])
             wall = s_stop - self.params.stop_line_margin
             lanes = range(int(layout.lowest_lane(wall)), int(layout.highest_lane(wall)) + 1)
             for k in lanes:
                 rows.append((k, wall + 0.5 * _WALL_LENGTH, float(layout.centre(wall, k)),
                              float(layout.width(wall, k))))  # fmt: skip
                 ids.append(f"{SIGNAL_PREFIX}{sid}:{k}")
-        return traffic.joined(_walls(line, ids, rows))
+        return traffic.without(frozenset(given_way_to)).joined(_walls(line, ids, rows))
