@@ -161,8 +161,9 @@ class PlannedEgo:
 
         ``traffic``: the vehicles on the ego's corridor as SUMO's last step left them;
         with SUMO steps longer than the planner's period each plan sees them moved on at
-        constant speed to its own time. ``signals``: the traffic lights ahead, as
-        ``SumoBridge.next_signals`` gives them.
+        constant speed to its own time. ``signals``: the stop lines ahead, as
+        ``SumoBridge.next_signals`` (traffic lights) and ``JunctionFoes.stop_lines``
+        (links where it gives way) give them, ordered along s.
         """
         self._signals = signals
         p, dt = self.periods, self.cfg.timing.plant_dt

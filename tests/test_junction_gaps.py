@@ -40,5 +40,7 @@ def test_a_gap_is_accepted_only_with_a_time_gap_on_both_sides():
     assert not _clear([-6.0], [14.0])  # its rear leaves in 0.75 s
     # from standstill at the line a foe 60 m out is too close (clearing takes 4.7 s)
     assert not _clear([60.0], [14.0], distance=0.0, speed=0.0)
-    # a standing foe 30 m from its line blocks nothing
-    assert _clear([30.0], [0.0], distance=0.0, speed=0.0)
+    # a foe standing before its line waits for something else; one standing in the box
+    # blocks the link until it has left
+    assert _clear([0.5], [0.0], distance=0.0, speed=0.0)
+    assert not _clear([-3.0], [0.0], distance=0.0, speed=0.0)

@@ -11,6 +11,7 @@ from sumo_apf.geometry.lanes import LaneLayout, LaneSection
 from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import Neighbours
 from sumo_apf.planning.road_hazards import (
+    YIELD,
     SignalPolicy,
     change_length,
     is_wall,
@@ -114,6 +115,20 @@ def test_amber_stops_only_when_comfortable_and_the_decision_holds():
     policy.walls(LINE, layout, 150.0, speed, (), Neighbours.empty())
     again = policy.walls(LINE, layout, 300.0, speed, (("t:0", 400.0, "r"),), Neighbours.empty())
     assert len(again) == 3
+
+
+def test_a_link_to_give_way_at_is_a_stop_line_whose_foes_it_stands_for():
+    """A YIELD line: a wall where the ego can stop comfortably, and the foes it gives way
+    to (a feeder placed in its lane before the line) leave the traffic while it stands;
+    one it can no longer stop for is passed, the foe kept."""
+    params = RoadParams()
+    layout = _layout(INF)
+    foe = _car(150.0, 0.0, 12.0)  # placed where it would enter, before the line
+    line = (("yield::J_1_0", 180.0, YIELD, frozenset({"car"})),)
+    out = SignalPolicy(params).walls(LINE, layout, 100.0, 15.0, line, foe)
+    assert "car" not in out.ids and len(out) == 3 and all(is_wall(i) for i in out.ids)
+    late = SignalPolicy(params).walls(LINE, layout, 170.0, 15.0, line, foe)
+    assert late.ids == ("car",)
 
 
 def test_emergency_layer_triggers_on_a_stopped_car_close_ahead_only():

@@ -6,7 +6,9 @@ conflict once its rear has left the junction (distance + crossing length + its l
 speeding up at ``accel`` to ``v_max`` from its speed now. Each foe keeps its speed: it
 arrives at ``distance / speed`` and has left once its rear has crossed. The link is clear
 when every foe has left ``gap`` before the ego arrives, or arrives ``gap`` after the ego
-has cleared (SUMO's jmTimegapMinor, 1 s). Not the paper's (its roads have no junctions).
+has cleared (SUMO's jmTimegapMinor, 1 s). A foe standing before its line waits for
+something else (a queue, its own gap: SUMO's drivers do not count such a car as coming);
+one standing in the box blocks it. Not the paper's (its roads have no junctions).
 """
 
 from __future__ import annotations
@@ -15,7 +17,8 @@ import math
 
 import numpy as np
 
-_CRAWL = 0.1  # [m/s] a foe slower than this is taken as standing (arrives in d / _CRAWL)
+_STANDING = 0.5  # [m/s] a foe slower than this stands
+_CRAWL = 0.1  # [m/s] the speed a foe standing in the box is taken to leave it at
 
 
 def time_to_cover(distance: float, speed: float, accel: float, v_max: float) -> float:
@@ -39,8 +42,11 @@ def clear_to_cross(
     """Whether the ego, ``distance`` [m] before its stop line, may cross a junction box of
     ``crossing`` [m] ahead of or behind every foe (arrays: the foe's front to its own stop
     line, < 0 once inside the box; its speed; its crossing; its length), see module."""
-    if not len(foe_distance):
+    coming = (foe_speed >= _STANDING) | (foe_distance < 0.0)
+    if not coming.any():
         return True
+    foe_distance, foe_speed = foe_distance[coming], foe_speed[coming]
+    foe_crossing, foe_length = foe_crossing[coming], foe_length[coming]
     arrive = time_to_cover(distance, speed, accel, v_max)
     cleared = time_to_cover(distance + crossing + length, speed, accel, v_max)
     v = np.maximum(foe_speed, _CRAWL)

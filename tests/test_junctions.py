@@ -1,0 +1,45 @@
+"""The foes of a link without right of way, read from a network (sumo/junctions.py)."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sumo_apf.perception import Detections
+from sumo_apf.sumo.junctions import JunctionFoes, _foe_vehicles
+from sumo_apf.sumo.network import read_net
+
+CROSS = Path(__file__).parent / "data" / "roads" / "priority_cross"
+pytestmark = pytest.mark.sumo
+
+
+@pytest.fixture(scope="module")
+def api():
+    import libsumo
+    import sumolib
+
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(CROSS / "priority_cross.sumocfg"),
+                   "--no-step-log", "true"])  # fmt: skip
+    yield libsumo
+    libsumo.close()
+
+
+def test_the_minor_links_foe_is_the_major_road_measured_to_its_stop_line(api):
+    net = read_net(CROSS / "priority_cross.net.xml")
+    junctions = JunctionFoes(net)
+    (foe,) = junctions.foes(api, "WC_0", ":C_1_0")  # the minor road's straight link
+    assert foe.state == "M" and foe.tls == ""
+    sc = net.getLane("SC_0").getLength()
+    assert foe.approach == {"SC_0": pytest.approx(sc)}  # nothing feeds SC
+    assert foe.box == {":C_0_0": 0.0}
+    assert foe.crossing == pytest.approx(net.getLane(":C_0_0").getLength())
+    # a car 100 m before the major road's line and one in its box, 2 m in: distances of
+    # their fronts to the line; a car on the minor road is nobody's foe
+    z = np.zeros(3)  # lane_pos: the footprint centres
+    det = Detections(ids=("a", "b", "c"), x=z, y=z, yaw=z, speed=np.full(3, 10.0), accel=z,
+                     length=np.full(3, 4.6), width=np.full(3, 1.8),
+                     lane_ids=("SC_0", ":C_0_0", "WC_0"),
+                     lane_pos=np.array([sc - 100.0 - 2.3, -0.3, 50.0]))  # fmt: skip
+    ids, dist, speed, crossing, length = _foe_vehicles([foe], det)
+    assert ids == ["a", "b"]
+    np.testing.assert_allclose(dist, [100.0, -2.0])
