@@ -1,5 +1,6 @@
-"""The foes of a link without right of way, read from a network (sumo/junctions.py)."""
+"""The lanes with right of way over a link, from SUMO's junction logic (sumo/junctions.py)."""
 
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -13,7 +14,7 @@ CROSS = Path(__file__).parent / "data" / "roads" / "priority_cross"
 pytestmark = pytest.mark.sumo
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture
 def api():
     import libsumo
     import sumolib
@@ -27,8 +28,9 @@ def api():
 def test_the_minor_links_foe_is_the_major_road_measured_to_its_stop_line(api):
     net = read_net(CROSS / "priority_cross.net.xml")
     junctions = JunctionFoes(net)
-    (foe,) = junctions.foes(api, "WC_0", ":C_1_0")  # the minor road's straight link
-    assert foe.state == "M" and foe.tls == ""
+    (foe,) = junctions.foes(api, "WC_0", "CE_0", ":C_1_0")  # the minor road's straight link
+    assert foe.lane == "SC_0" and not foe.signalised
+    assert junctions.foes(api, "SC_0", "CN_0", ":C_0_0") == ()  # the major road has none
     sc = net.getLane("SC_0").getLength()
     assert foe.approach == {"SC_0": pytest.approx(sc)}  # nothing feeds SC
     assert foe.box == {":C_0_0": 0.0}
@@ -43,3 +45,24 @@ def test_the_minor_links_foe_is_the_major_road_measured_to_its_stop_line(api):
     ids, dist, speed, crossing, length = _foe_vehicles([foe], det)
     assert ids == ["a", "b"]
     np.testing.assert_allclose(dist, [100.0, -2.0])
+
+
+def test_right_before_left_gives_the_lane_from_the_right_priority(tmp_path):
+    """A netgenerate grid of right-before-left junctions: going east through B1, the ego
+    gives way to the road from its right (northbound, from B0), not to the one from its
+    left (southbound, from B2)."""
+    import libsumo
+    import sumolib
+
+    net_file = tmp_path / "rbl.net.xml"
+    subprocess.run([sumolib.checkBinary("netgenerate"), "--grid", "--grid.number", "3",
+                    "--default-junction-type", "right_before_left", "--default.lanenumber",
+                    "1", "--no-turnarounds", "-o", str(net_file)],
+                   check=True, capture_output=True)  # fmt: skip
+    libsumo.start([sumolib.checkBinary("sumo"), "-n", str(net_file), "--no-step-log", "true"])
+    try:
+        foes = JunctionFoes(read_net(net_file)).foes(libsumo, "A1B1_0", "B1C1_0", ":B1_10_0")
+    finally:
+        libsumo.close()
+    lanes = {f.lane for f in foes}
+    assert "B0B1_0" in lanes and "B2B1_0" not in lanes

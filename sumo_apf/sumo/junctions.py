@@ -1,18 +1,18 @@
 """Right of way at junctions: the stop lines where the ego must give way now.
 
 For each link on the ego's route ahead without right of way (SUMO's ``getNextLinks``:
-a minor road's, a permissive turn's, a stop sign's), its foes are the links whose
-junction-internal lanes cross its own (``lane.getInternalFoes``) and that have priority:
-state major (``M``), or green (``G``) at a signal now. The vehicles on a foe's approach
-(its incoming lane and the lanes before it, within ``_APPROACH_REACH``) or inside the box
-on its lanes go to ``junction_gaps.clear_to_cross``; a link that is not clear is a stop
-line (``road_hazards.YIELD``), which ``SignalPolicy`` treats like an amber light.
+a minor road's, a permissive turn's, a stop sign's, any link of a right-before-left
+junction), the lanes with right of way over it are SUMO's own answer from the
+junction's logic (``lane.getFoes``: incoming lanes, and the internal lanes where turning
+cars wait inside the box). The vehicles on such a lane's approach (the lane and those
+before it, within ``_APPROACH_REACH``) or inside the box on its links that cross the
+ego's go to ``junction_gaps.clear_to_cross``; at a signal a lane whose links all show
+red now is no foe. A link that is not clear is a stop line (``road_hazards.YIELD``),
+which ``SignalPolicy`` treats like an amber light.
 
 SUMO's own verdict on the link (getNextLinks' isOpen) is not used: it asks whether a car
 arriving now at the speed limit may go, and an ego that had slowed for the line and was
 let in at 3 m/s made five cars of a platoon on the major road brake at 8-9 m/s^2.
-Junctions where every link is equal (right before left, all-way stop) have no foe with
-priority here: the ego does not wait there (README, *Signals*).
 """
 
 from __future__ import annotations
@@ -28,30 +28,28 @@ from sumo_apf.planning.junction_gaps import clear_to_cross
 from sumo_apf.planning.road_hazards import YIELD, YIELD_PREFIX
 
 _APPROACH_REACH = 150.0  # [m] a foe's approach is followed back this far from its stop line
-_PRIORITY = frozenset("MG")  # link states with right of way over a link without it
+_RED = frozenset("rRu")
 
 
 @dataclass(frozen=True)
-class FoeLink:
-    """A link crossing the ego's, with where its vehicles are measured from."""
+class FoeLane:
+    """A lane with right of way over the ego's link, with where its vehicles are measured
+    from."""
 
-    state: str  # its state in the network (a signal's links: the signal's now)
-    tls: str  # the traffic light controlling it, or ""
-    tl_index: int
-    approach: dict  # lane id -> [m] from that lane's start to the link's stop line
-    box: dict  # its internal lanes -> [m] from the stop line to where each starts
-    crossing: float  # [m] their length
+    lane: str
+    signalised: bool  # its links are a traffic light's (no foe while all show red)
+    approach: dict  # lane id -> [m] from that lane's start to the foe's stop line
+    box: dict  # internal lanes its links cross the ego's on -> [m] from the line to their start
+    crossing: float  # [m] the longest of those links through the box
 
 
 class JunctionFoes:
-    """The foes of the ego's links, from the network (read once per link)."""
+    """The lanes with right of way over the ego's links (read once per link)."""
 
     def __init__(self, net) -> None:
         self.net = net
         self._chains: dict[str, tuple[tuple[str, ...], float]] = {}  # first internal lane ->
-        self._link_of: dict[str, object] = {}  # internal lane -> its connection
-        self._indexed: set[str] = set()  # junctions whose internal lanes are in _link_of
-        self._foes: dict[str, tuple[FoeLink, ...]] = {}
+        self._foes: dict[str, tuple[FoeLane, ...]] = {}
 
     def _chain(self, via: str) -> tuple[tuple[str, ...], float]:
         """The internal lanes of a connection from its first one (a turn with an internal
@@ -69,41 +67,50 @@ class JunctionFoes:
             self._chains[via] = (tuple(lanes), length)
         return self._chains[via]
 
-    def foes(self, api: ModuleType, from_lane: str, via: str) -> tuple[FoeLink, ...]:
-        """The links crossing the one from ``from_lane`` through ``via``."""
+    def foes(self, api: ModuleType, edge_lane: str, to_lane: str, via: str) -> tuple[FoeLane, ...]:
+        """The lanes with right of way over the link through ``via`` into ``to_lane`` from
+        a lane of ``edge_lane``'s edge (SUMO's next links follow the lanes the route needs:
+        the one the ego is on may be another)."""
         if via not in self._foes:
-            self._index(self.net.getLane(from_lane).getEdge().getToNode())
-            crossing = set()
-            for internal in self._chain(via)[0]:
-                crossing.update(api.lane.getInternalFoes(internal))
-            links = {id(self._link_of[v]): self._link_of[v] for v in crossing if v in self._link_of}
-            self._foes[via] = tuple(self._foe_link(c) for c in links.values())
+            lanes = self.net.getLane(edge_lane).getEdge().getLanes()
+            from_lane = next((ln.getID() for ln in lanes for c in ln.getOutgoing()
+                              if c.getViaLaneID() == via), None)  # fmt: skip
+            crossing, foes = set(), {}  # none known: as before this test existed
+            try:
+                for internal in self._chain(via)[0]:
+                    crossing.update(api.lane.getInternalFoes(internal))
+                if from_lane is not None:
+                    foes = dict.fromkeys(api.lane.getFoes(from_lane, to_lane))  # once each
+            except api.TraCIException:  # SUMO knows no such link
+                pass
+            self._foes[via] = tuple(self._foe_lane(lane, crossing) for lane in foes)
         return self._foes[via]
 
-    def _index(self, node) -> None:
-        if node.getID() in self._indexed:
-            return
-        self._indexed.add(node.getID())
-        for conn in node.getConnections():
-            if conn.getViaLaneID():
-                for internal in self._chain(conn.getViaLaneID())[0]:
-                    self._link_of[internal] = conn
-
-    def _foe_link(self, conn) -> FoeLink:
-        approach: dict[str, float] = {}
-        frontier = [(conn.getFromLane(), 0.0)]  # (lane, [m] from its end to the stop line)
-        while frontier:
-            lane, offset = frontier.pop()
-            if lane.getID() in approach or offset > _APPROACH_REACH:
+    def _foe_lane(self, lane_id: str, crossing: set) -> FoeLane:
+        lane = self.net.getLane(lane_id)
+        if lane_id.startswith(":"):  # a turning car's waiting place inside the box
+            return FoeLane(lane_id, False, {}, {lane_id: 0.0}, lane.getLength())
+        box, longest, signalised = {}, 0.0, False
+        for conn in lane.getOutgoing():
+            signalised |= bool(conn.getTLSID())
+            if not conn.getViaLaneID():
                 continue
-            approach[lane.getID()] = start = offset + lane.getLength()
+            lanes, length = self._chain(conn.getViaLaneID())
+            if crossing.isdisjoint(lanes):
+                continue  # a link of the lane that does not cross the ego's
+            longest = max(longest, length)
+            starts = np.cumsum([0.0] + [self.net.getLane(v).getLength() for v in lanes[:-1]])
+            box.update(zip(lanes, starts.tolist(), strict=True))
+        approach: dict[str, float] = {}
+        frontier = [(lane, 0.0)]  # (lane, [m] from its end to the stop line)
+        while frontier:
+            ln, offset = frontier.pop()
+            if ln.getID() in approach or offset > _APPROACH_REACH:
+                continue
+            approach[ln.getID()] = start = offset + ln.getLength()
             # the boxes between are left out: a foe before them is taken as that much closer
-            frontier += [(b, start) for b in lane.getIncoming() if not b.getID().startswith(":")]
-        lanes, crossing = self._chain(conn.getViaLaneID())
-        starts = np.cumsum([0.0] + [self.net.getLane(v).getLength() for v in lanes[:-1]])
-        tls = conn.getTLSID() or ""
-        return FoeLink(conn.getState(), tls, conn.getTLLinkIndex() if tls else -1, approach,
-                       dict(zip(lanes, starts.tolist(), strict=True)), crossing)  # fmt: skip
+            frontier += [(b, start) for b in ln.getIncoming() if not b.getID().startswith(":")]
+        return FoeLane(lane_id, signalised, approach, box, longest)
 
     def stop_lines(
         self, api: ModuleType, ego_id: str, front_s: float, speed: float, det: Detections,
@@ -124,7 +131,7 @@ class JunctionFoes:
                 break
             crossing = self._chain(via)[1]
             if not has_prio and state not in "rRuyY":  # signals' own stop lines elsewhere
-                foes = [f for f in self.foes(api, lane, via) if _state(api, f) in _PRIORITY]
+                foes = [f for f in self.foes(api, lane, approached, via) if _active(api, f)]
                 v_max = min(desired_speed, self.net.getLane(via).getSpeed())
                 ids, *vehicles = _foe_vehicles(foes, det)
                 if not clear_to_cross(distance, speed, crossing, ego_length,
@@ -137,17 +144,17 @@ class JunctionFoes:
         return tuple(out)
 
 
-def _state(api: ModuleType, foe: FoeLink) -> str:
-    """The foe link's state now (a signal's: its colour)."""
-    if not foe.tls:
-        return foe.state
-    return api.trafficlight.getRedYellowGreenState(foe.tls)[foe.tl_index]
+def _active(api: ModuleType, foe: FoeLane) -> bool:
+    """Whether the foe lane's traffic may move now (at a signal: not all red)."""
+    if not foe.signalised:
+        return True
+    return any(link[5] not in _RED for link in api.lane.getLinks(foe.lane))
 
 
-def _foe_vehicles(foes: list[FoeLink], det: Detections) -> tuple:
+def _foe_vehicles(foes: list[FoeLane], det: Detections) -> tuple:
     """(ids, and as arrays: distance of the front to the stop line, speed, crossing,
     length) of the detected vehicles on the foes' approaches or inside the box on their
-    lanes."""
+    links."""
     ids, rows = [], []
     for i, lane in enumerate(det.lane_ids):
         front = float(det.lane_pos[i] + 0.5 * det.length[i])
