@@ -66,3 +66,36 @@ def test_right_before_left_gives_the_lane_from_the_right_priority(tmp_path):
         libsumo.close()
     lanes = {f.lane for f in foes}
     assert "B0B1_0" in lanes and "B2B1_0" not in lanes
+
+
+@pytest.mark.parametrize("speed", [27.8, 13.9])
+def test_a_fast_merge_is_no_line_to_give_way_at_a_turn_into_a_road_is(tmp_path, speed):
+    """Two roads joining into one lane, the minor one without right of way: SUMO lists the
+    major road as a foe of the minor link. Driven fast (a motorway merge), its cars are
+    feeders to follow in the ego's lane, no box to wait before; at 50 km/h (a turn into
+    a road) they are foes to give way to."""
+    import libsumo
+    import sumolib
+
+    (tmp_path / "m.nod.xml").write_text(
+        '<nodes><node id="A" x="-200" y="-30"/><node id="B" x="-200" y="30"/>'
+        '<node id="M" x="0" y="0" type="priority"/><node id="E" x="200" y="0"/></nodes>'
+    )
+    (tmp_path / "m.edg.xml").write_text(
+        f'<edges><edge id="AM" from="A" to="M" priority="1" speed="{speed}"/>'
+        f'<edge id="BM" from="B" to="M" priority="3" speed="{speed}"/>'
+        f'<edge id="ME" from="M" to="E" speed="{speed}"/></edges>'
+    )
+    net_file = tmp_path / "m.net.xml"
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "m.nod.xml"),
+                    "-e", str(tmp_path / "m.edg.xml"), "-o", str(net_file)],
+                   check=True, capture_output=True)  # fmt: skip
+    net = read_net(net_file)
+    (conn,) = net.getLane("AM_0").getOutgoing()
+    libsumo.start([sumolib.checkBinary("sumo"), "-n", str(net_file), "--no-step-log", "true"])
+    try:
+        assert libsumo.lane.getFoes("AM_0", "ME_0") == ("BM_0",)
+        foes = JunctionFoes(net).foes(libsumo, "AM_0", "ME_0", conn.getViaLaneID())
+    finally:
+        libsumo.close()
+    assert [f.lane for f in foes] == ([] if speed > 20 else ["BM_0"])

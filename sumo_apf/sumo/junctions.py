@@ -29,6 +29,7 @@ from sumo_apf.planning.road_hazards import YIELD, YIELD_PREFIX
 
 _APPROACH_REACH = 150.0  # [m] a foe's approach is followed back this far from its stop line
 _RED = frozenset("rRu")
+_FREE_MERGE_SPEED = 60.0 / 3.6  # [m/s] a merge approached on a faster lane is driven fast
 
 
 @dataclass(frozen=True)
@@ -75,25 +76,39 @@ class JunctionFoes:
             lanes = self.net.getLane(edge_lane).getEdge().getLanes()
             from_lane = next((ln.getID() for ln in lanes for c in ln.getOutgoing()
                               if c.getViaLaneID() == via), None)  # fmt: skip
-            crossing, foes = set(), {}  # none known: as before this test existed
+            crossing, foes, merging = set(), {}, ""  # none known: as before this test existed
             try:
                 for internal in self._chain(via)[0]:
                     crossing.update(api.lane.getInternalFoes(internal))
                 if from_lane is not None:
                     foes = dict.fromkeys(api.lane.getFoes(from_lane, to_lane))  # once each
+                    # a merge approached fast (a motorway's lanes, an on-ramp) is the
+                    # feeders' to handle (SUMO's ramp: its box is limited to 50 km/h)
+                    if self.net.getLane(from_lane).getSpeed() > _FREE_MERGE_SPEED:
+                        merging = to_lane
             except api.TraCIException:  # SUMO knows no such link
                 pass
-            self._foes[via] = tuple(self._foe_lane(lane, crossing) for lane in foes)
+            lanes = (self._foe_lane(lane, crossing, merging) for lane in foes)
+            self._foes[via] = tuple(f for f in lanes if f is not None)
         return self._foes[via]
 
-    def _foe_lane(self, lane_id: str, crossing: set) -> FoeLane:
+    def _foe_lane(self, lane_id: str, crossing: set, merging: str) -> FoeLane | None:
+        """The foe lane ``lane_id`` with the links of it that cross the ego's (``crossing``:
+        the internal lanes that do), but those into ``merging`` (the ego's lane after a
+        merge approached fast, or ""); None if it has none. A fast merge is no stop line:
+        its cars are feeders, placed in the ego's lane where they enter, and followed (on
+        SUMO's ramp, where the main road's link is the minor one, cars at 28 m/s braked
+        for a queue standing at the merge and one spun). A turn into a road is given way
+        at."""
         lane = self.net.getLane(lane_id)
         if lane_id.startswith(":"):  # a turning car's waiting place inside the box
+            if merging in {c.getToLane().getID() for c in lane.getOutgoing()}:
+                return None
             return FoeLane(lane_id, False, {}, {lane_id: 0.0}, lane.getLength())
         box, longest, signalised = {}, 0.0, False
         for conn in lane.getOutgoing():
             signalised |= bool(conn.getTLSID())
-            if not conn.getViaLaneID():
+            if not conn.getViaLaneID() or conn.getToLane().getID() == merging:
                 continue
             lanes, length = self._chain(conn.getViaLaneID())
             if crossing.isdisjoint(lanes):
@@ -110,6 +125,8 @@ class JunctionFoes:
             approach[ln.getID()] = start = offset + ln.getLength()
             # the boxes between are left out: a foe before them is taken as that much closer
             frontier += [(b, start) for b in ln.getIncoming() if not b.getID().startswith(":")]
+        if not box:
+            return None
         return FoeLane(lane_id, signalised, approach, box, longest)
 
     def stop_lines(
