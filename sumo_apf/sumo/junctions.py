@@ -7,8 +7,10 @@ junction's logic (``lane.getFoes``: incoming lanes, and the internal lanes where
 cars wait inside the box). The vehicles on such a lane's approach (the lane and those
 before it, within ``_APPROACH_REACH``) or inside the box on its links that cross the
 ego's go to ``junction_gaps.clear_to_cross``; at a signal a lane whose links all show
-red now is no foe. A link that is not clear is a stop line (``road_hazards.YIELD``),
-which ``SignalPolicy`` treats like an amber light.
+red now is no foe. A merge into the ego's lane approached fast (a motorway's lanes, an
+on-ramp) is left to the feeders, placed in that lane where they enter. A link that is
+not clear is a stop line (``road_hazards.YIELD``), which ``SignalPolicy`` treats like an
+amber light.
 
 SUMO's own verdict on the link (getNextLinks' isOpen) is not used: it asks whether a car
 arriving now at the speed limit may go, and an ego that had slowed for the line and was
@@ -25,10 +27,9 @@ import numpy as np
 from sumo_apf.config import RoadParams
 from sumo_apf.perception import Detections
 from sumo_apf.planning.junction_gaps import clear_to_cross
-from sumo_apf.planning.road_hazards import YIELD, YIELD_PREFIX
+from sumo_apf.planning.road_hazards import RED_STATES, YIELD, YIELD_PREFIX
 
 _APPROACH_REACH = 150.0  # [m] a foe's approach is followed back this far from its stop line
-_RED = frozenset("rRu")
 _FREE_MERGE_SPEED = 60.0 / 3.6  # [m/s] a merge approached on a faster lane is driven fast
 
 
@@ -165,7 +166,7 @@ def _active(api: ModuleType, foe: FoeLane) -> bool:
     """Whether the foe lane's traffic may move now (at a signal: not all red)."""
     if not foe.signalised:
         return True
-    return any(link[5] not in _RED for link in api.lane.getLinks(foe.lane))
+    return any(link[5] not in RED_STATES for link in api.lane.getLinks(foe.lane))
 
 
 def _foe_vehicles(foes: list[FoeLane], det: Detections) -> tuple:
