@@ -18,6 +18,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from types import ModuleType
 
 import numpy as np
@@ -105,12 +106,11 @@ class DriveSetup:
     desired_speed_from_sumo: bool = False
     # (edges, vclass, curvature, width, U-turn edge) -> RouteGeometry
     routes: dict = field(default_factory=dict)
-    junctions: JunctionFoes | None = None  # built at the first vehicle that needs it
 
-    def junction_foes(self) -> JunctionFoes:
-        if self.junctions is None:
-            self.junctions = JunctionFoes(self.net)
-        return self.junctions
+    @cached_property
+    def junctions(self) -> JunctionFoes:
+        """Who gives way to whom, read from the network as the vehicles need it."""
+        return JunctionFoes(self.net)
 
     def route(self, edges: tuple[str, ...], vclass: str, curvature: float, width: float,
               turn_to: str = "") -> RouteGeometry:  # fmt: skip
@@ -249,7 +249,7 @@ class ControlledVehicle:
         self._log_traffic(t0)  # what the first ticks see, for the metrics
         self._front = cfg.vehicle.cg_to_front
         self.signals = bridge.next_signals(self.s + self._front, cfg.ego.perception_range)
-        self.junctions = setup.junction_foes() if setup.planner != "sumo" else None
+        self.junctions = setup.junctions if setup.planner != "sumo" else None
         self.yields = self._yields(det, pose.speed)
         self.passed = SignalPasses()
         self.sensing = make_perception(cfg, perception_seed, line, layout)  # None: truth

@@ -28,6 +28,7 @@ from sumo_apf.config import RoadParams
 from sumo_apf.perception import Detections
 from sumo_apf.planning.junction_gaps import clear_to_cross
 from sumo_apf.planning.road_hazards import RED_STATES, YIELD, YIELD_PREFIX
+from sumo_apf.sumo.network import via_lanes
 
 _APPROACH_REACH = 150.0  # [m] a foe's approach is followed back this far from its stop line
 _FREE_MERGE_SPEED = 60.0 / 3.6  # [m/s] a merge approached on a faster lane is driven fast
@@ -54,19 +55,10 @@ class JunctionFoes:
         self._foes: dict[str, tuple[FoeLane, ...]] = {}
 
     def _chain(self, via: str) -> tuple[tuple[str, ...], float]:
-        """The internal lanes of a connection from its first one (a turn with an internal
-        junction has two), and their length."""
+        """``network.via_lanes`` of ``via``, and their length."""
         if via not in self._chains:
-            lanes, lane = [via], self.net.getLane(via)
-            while True:
-                nxt = [c.getViaLaneID() or c.getToLane().getID() for c in lane.getOutgoing()]
-                nxt = [v for v in nxt if v.startswith(":") and v not in lanes]
-                if not nxt:
-                    break
-                lanes.append(nxt[0])
-                lane = self.net.getLane(nxt[0])
-            length = sum(self.net.getLane(v).getLength() for v in lanes)
-            self._chains[via] = (tuple(lanes), length)
+            lanes = tuple(via_lanes(self.net, via))
+            self._chains[via] = (lanes, sum(self.net.getLane(v).getLength() for v in lanes))
         return self._chains[via]
 
     def foes(self, api: ModuleType, edge_lane: str, to_lane: str, via: str) -> tuple[FoeLane, ...]:

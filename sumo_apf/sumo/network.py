@@ -135,18 +135,21 @@ def _drivable_lanes(edge, vclass: str) -> list:
     return lanes if left_of else lanes[::-1]
 
 
+def via_lanes(net, via: str) -> list[str]:
+    """The internal lanes of a connection from its first one ``via`` (a turn with an
+    internal junction passes two), in order."""
+    out: list[str] = []
+    while via and via not in out:
+        out.append(via)
+        nxt = [c.getViaLaneID() for c in net.getLane(via).getOutgoing() if c.getViaLaneID()]
+        via = next((v for v in nxt if v.startswith(":")), "")
+    return out
+
+
 def _via_shapes(net, connection) -> list[tuple[str, np.ndarray]]:
     """(id, shape) of the internal lanes a connection passes through (possibly split)."""
-    out = []
-    lane_id = connection.getViaLaneID()
-    seen = set()
-    while lane_id and lane_id not in seen:
-        seen.add(lane_id)
-        lane = net.getLane(lane_id)
-        out.append((lane_id, np.asarray(lane.getShape(), dtype=float)))
-        nxt = [c.getViaLaneID() for c in lane.getOutgoing() if c.getViaLaneID()]
-        lane_id = next((v for v in nxt if v.startswith(":")), "")
-    return out
+    return [(v, np.asarray(net.getLane(v).getShape(), dtype=float))
+            for v in via_lanes(net, connection.getViaLaneID())]  # fmt: skip
 
 
 def _connections(from_lane, to_lanes: list) -> list:
