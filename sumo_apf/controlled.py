@@ -27,7 +27,7 @@ import pandas as pd
 from sumo_apf import metrics
 from sumo_apf.config import SimConfig, periods_in_plant_steps
 from sumo_apf.control.longitudinal import PreviewPi
-from sumo_apf.drivers import FrenetTrack, PlannedEgo, SumoEgo
+from sumo_apf.drivers import ROUTE_END_MARGIN, FrenetTrack, PlannedEgo, SumoEgo
 from sumo_apf.errors import SimulationError
 from sumo_apf.geometry.footprint import corners, overlaps
 from sumo_apf.outcome import FAILURE_ENDINGS, OutcomeMonitor
@@ -65,7 +65,6 @@ TRAFFIC_COLUMNS = {
 }  # fmt: skip
 PLANNERS = {"apf": ApfPlanner, "standard": StandardPlanner, "lane-keep": LaneKeepPlanner}
 
-_ROUTE_END_MARGIN = 1.0  # [m] the route counts as completed this close to its end
 _REAR_END_OFFSET = 1.5  # [m] a contact from behind within this lateral offset is a rear-end
 # [m] shortest route ahead of the vehicle at take-over that is driven: below it a run has
 # a handful of ticks (and a route under ~11 m cannot even be fitted with a spline).
@@ -331,7 +330,7 @@ class ControlledVehicle:
         failed = self.outcome.update(t, pose.x, pose.y, s, *self._road_state())
         if failed is not None:
             return failed
-        if s + self._front >= route.line.length - _ROUTE_END_MARGIN:
+        if s + self._front >= route.line.length - ROUTE_END_MARGIN:
             return U_TURN_ENDING if self.turns_back_at else "route completed"
         return None
 

@@ -26,6 +26,8 @@ from sumo_apf.recorder import ColumnLog
 from sumo_apf.sumo.bridge import EgoPose, SumoBridge
 from sumo_apf.vehicle import ActuatorCommand, EgoPlant
 
+ROUTE_END_MARGIN = 1.0  # [m] the route counts as completed this close to its end
+
 
 class FrenetTrack:
     """The ego's (s, d), each projection searched near the last one (warm start).
@@ -181,6 +183,11 @@ class PlannedEgo:
                 s, d = self.frenet(st.x, st.y)
                 lane = self.layout.nearest_lane_at(s, d)
                 clock.lap("ego_frenet")
+                if s + self.cfg.vehicle.cg_to_front >= self.line.length - ROUTE_END_MARGIN:
+                    # arrived: SUMO takes a vehicle off here, in the middle of its step; at
+                    # 1 s steps one driven on went up to 13 m into the junction beyond
+                    self.tick += p["sumo"] - k
+                    return
                 if plan_now:
                     self._plan(st, s, d, lane, traffic.extrapolated(k * dt))
                 if control_now:

@@ -58,8 +58,9 @@ def build_net(folder: Path, edges: list[tuple[str, float, int]]) -> Path:
     return net
 
 
-def write_cfg(folder: Path, net: Path, vehicles: str, extra: str = "") -> Path:
-    """A .sumocfg on ``net`` with the vehicles' XML in its route file."""
+def write_cfg(folder: Path, net: Path, vehicles: str, extra: str = "", step: float = 0.05) -> Path:
+    """A .sumocfg on ``net`` with the vehicles' XML in its route file, SUMO steps of
+    ``step`` [s]."""
     (folder / "r.rou.xml").write_text(
         '<routes><vType id="ego_type" vClass="passenger" length="4.85" width="1.85" '
         'minGap="2.0" maxSpeed="40" sigma="0"/><vType id="car" length="4.6" width="1.8" '
@@ -68,7 +69,7 @@ def write_cfg(folder: Path, net: Path, vehicles: str, extra: str = "") -> Path:
     cfg = folder / "c.sumocfg"
     cfg.write_text(
         f'<configuration><input><net-file value="{net}"/><route-files value="r.rou.xml"/>'
-        f'</input><time><step-length value="0.05"/></time>{extra}</configuration>'
+        f'</input><time><step-length value="{step}"/></time>{extra}</configuration>'
     )
     return cfg
 
@@ -282,16 +283,21 @@ def test_route_too_short_is_one_line_and_exit_2(tmp_path):
     assert not (tmp_path / "out" / "summary.json").exists()
 
 
-def test_short_route_is_driven_to_its_end(tmp_path):
+@pytest.mark.parametrize("step", [0.05, 1.0])
+def test_short_route_is_driven_to_its_end(tmp_path, step):
     net = build_net(tmp_path, [("e", 80.0, 2)])
     cfg = write_cfg(tmp_path, net, '<vehicle id="ego" type="ego_type" depart="0" '
-                    'departPos="10" departSpeed="19.44"><route edges="e"/></vehicle>')  # fmt: skip
+                    'departPos="10" departSpeed="19.44"><route edges="e"/></vehicle>',
+                    step=step)  # fmt: skip
     summary = run(RunRequest(sumocfg=cfg, out_dir=tmp_path / "out"))
     assert summary["status"] == "complete" and summary["ended_by"] == "route completed"
     _, traj, _ = read_outputs(tmp_path / "out")
     assert_consistent(summary, traj)
     front = traj["s"].iloc[-1] + EGO.cg_to_front
     assert summary["route_length_m"] - 2.0 < front <= summary["route_length_m"]
+    # it arrives where the road ends, within a controller tick, also in the middle of a
+    # 1 s step (SUMO takes it off there; it had driven on up to 19 m into nowhere)
+    assert traj["x"].iloc[-1] + EGO.cg_to_front <= 80.0 + 19.44 * 0.02
     assert summary["solver_failures"] == 0 and traj["lane_offset"].abs().max() < 0.05
 
 
