@@ -43,7 +43,9 @@ class VehicleParams:
     rolling_resistance: float = 0.012  # [-] f in eq 33, passenger tyre on asphalt
     drag_coefficient: float = 0.29  # [-] C_d in eq 33
     frontal_area: float = 2.25  # [m^2] A in eq 33
-    max_steer: float = 0.50  # [rad] road-wheel angle limit (~29 deg)
+    # [rad] road-wheel angle limit (bicycle model, ~34 deg): the turning circle of the
+    # cars above, 11.4 m kerb to kerb (0.50 rad would be 13.3 m, a large van's)
+    max_steer: float = 0.60
     max_steer_rate: float = 0.60  # [rad/s] road-wheel rate limit of the steering actuator
     steer_time_constant: float = 0.05  # [s] first-order lag of the steering actuator
     max_drive_force: float = 6400.0  # [N] ~4 m/s^2 at low speed (four in-wheel motors)

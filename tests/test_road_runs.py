@@ -251,3 +251,17 @@ def test_an_ego_on_the_minor_road_gives_way_to_a_platoon(tmp_path):
     assert platoon["id"].nunique() == 10
     assert platoon["accel"].min() > -4.6  # none brakes harder than it would anyway
     assert traj["t"].max() < 60.0  # crossed once the platoon had passed
+
+
+def test_a_turn_drawn_tighter_than_the_car_steers_is_cut_not_run_wide(tmp_path):
+    """SUMO draws the crossing's ~100 deg right turn at r ~ 3 m in its middle, tighter
+    than the car's 4.1 m; a car waits in the oncoming lane at the junction. The reference
+    line rounds the turn on its inside (geometry/smoothing.py, room), so the tracker
+    follows it within 0.3 m and passes the waiting car. Drawn as SUMO has it, the car
+    ran 1.0 m wide at the steering's stop for 4.8 s and hit the waiting car."""
+    summary, traj = _run(tmp_path, "sharp_turn/sharp_turn.sumocfg")
+    _completed_without_fault(summary)
+    assert summary["collisions"] == 0
+    assert summary["peak_tracking_error_m"] < 0.3
+    at_stop = traj["steer"].abs() >= 0.99 * summary["config"]["vehicle"]["max_steer"]
+    assert at_stop.sum() * 0.02 < 2.0  # [s] the steering is not held at its stop

@@ -243,7 +243,8 @@ def test_low_speed_full_steer_follows_kinematic_yaw_rate() -> None:
         assert s.yaw_rate == pytest.approx(expected, rel=1e-9, abs=1e-12)
         assert s.vy == pytest.approx(VEH.lr * expected, rel=1e-9, abs=1e-12)
     assert s.steer == pytest.approx(VEH.max_steer)
-    assert s.vx == pytest.approx(speed, rel=0.01)
+    # hold_speed is P-only: at full lock the front half of the force acts at cos(steer)
+    assert s.vx == pytest.approx(speed, rel=0.02)
 
 
 def test_blend_is_continuous_when_pulling_away_with_full_steer() -> None:

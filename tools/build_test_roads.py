@@ -31,6 +31,9 @@ Roads (lane width 3.5 m; 0 = rightmost lane, as in SUMO):
 * spider_signals  netgenerate spider (5 arms, 3 circles) with traffic lights.
 * priority_cross  a one-lane minor road crossing a major one (priority junction), a
                   platoon on the major road arriving with the ego.
+* sharp_turn      a crossing of two-way streets (3.2 m lanes) with a right turn of ~100
+                  deg that SUMO draws tighter than a car can steer; a car waits in the
+                  oncoming lane at the junction.
 """
 
 from __future__ import annotations
@@ -412,6 +415,22 @@ def build_priority_cross(name: str, work: Path) -> None:
                             "con": connections_xml([("WC", 0, "CE", 0), ("SC", 0, "CN", 0)])})
 
 
+def build_sharp_turn(name: str, work: Path) -> None:
+    # A crossing of two-way streets (one 3.2 m lane each way) whose south arm leaves at
+    # -115 deg: west to south is a right turn of ~100 deg on a 9 m internal lane, drawn
+    # tighter in its middle than a car can steer (the lanes and corners of a netgenerate
+    # random network; there cars drove out of such turns into the oncoming lane).
+    a = math.radians(-115.0)
+    ends = {"W": (-200, 0), "S": (200 * math.cos(a), 200 * math.sin(a)), "E": (200, 0),
+            "N": (0, 200)}  # fmt: skip
+    nodes = {"C": (0, 0, "priority"), **{n: (x, y, "dead_end") for n, (x, y) in ends.items()}}
+    edges = []
+    for n in ends:
+        edges += [edge(f"{n}C", n, "C", 1, 13.89, width=3.2),
+                  edge(f"C{n}", "C", n, 1, 13.89, width=3.2)]  # fmt: skip
+    netconvert(name, work, {"nod": nodes_xml(nodes), "edg": edges_xml(edges)})
+
+
 MAIN = "m0 m1 m2 m3 m4"
 RING_LAP = ("r0", "r1", "r2", "r3")
 
@@ -465,6 +484,14 @@ ROADS = (
                  + '    <flow id="platoon" type="ego_type" route="major" begin="0" end="11" '
                    'period="1.2" departPos="base" departSpeed="max"/>\n', signals=1),),
          {"WC": 1, "CE": 1, "SC": 1, "CN": 1}),
+    # Ego: east, then the sharp right turn; a car stands in the oncoming lane at the
+    # junction (as a car waiting to turn left does) the whole time the ego turns.
+    Road("sharp_turn", build_sharp_turn,
+         (Config("sharp_turn", ("WC", "CS"), 0, 10.0,
+                 route("back", "SC CW")
+                 + '    <vehicle id="waiting" type="car" route="back" depart="0" departPos="150">'
+                   '<stop lane="SC_0" endPos="-0.5" duration="300"/></vehicle>\n'),),
+         {"WC": 1, "CS": 1, "SC": 1, "CW": 1}),
     # Ego: east on row 1 through A1 and B1, left at C1, right at C2: four signals.
     Road("grid_signals", build_grid_signals,
          (Config("grid_signals", ("left1A1", "A1B1", "B1C1", "C1C2", "C2right2"), 0, 12.0,

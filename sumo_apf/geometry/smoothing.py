@@ -11,6 +11,8 @@ at most ``bound``. One sparse QP per axis pair, solved once per route.
 
 from __future__ import annotations
 
+import math
+
 import clarabel
 import numpy as np
 import scipy.sparse as sp
@@ -40,15 +42,25 @@ def resample(points: np.ndarray, spacing: float) -> tuple[np.ndarray, np.ndarray
 
 
 def smooth_polyline(
-    points: np.ndarray, bound: float | np.ndarray, max_curvature: float = np.inf
+    points: np.ndarray,
+    bound: float | np.ndarray,
+    max_curvature: float = np.inf,
+    room: float | np.ndarray | None = None,
 ) -> np.ndarray:
     """``points`` (N, 2), evenly spaced, each moved by at most ``bound`` [m] (one value,
     or one per point) per axis so that the third differences are as small as possible.
 
-    ``max_curvature`` [1/m]: where the result bends tighter (|second difference| above
-    kappa h^2), it is solved again with that bound on those stretches (second-order
-    cones), as far as the box allows: SUMO's urban turns bend at about a car's tightest
-    radius, and a path there must stay within what the steering can do.
+    ``max_curvature`` [1/m]: where the result bends tighter, it is solved again with
+    that bound on those stretches (second-order cones on the second differences): SUMO's
+    urban turns bend at about a car's tightest radius, and a path there must stay within
+    what the steering can do. A bend the box cannot round that far is rounded as far as
+    it can.
+
+    ``room`` [m] (one value or one per point, per axis, at least ``bound``): how far the
+    points of a bend the box cannot round may move instead. Many of SUMO's junction
+    turns are tighter than any car turns: driven as drawn, the car runs wide out of the
+    turn into the oncoming lane; the least move that rounds the turn cuts it on the
+    inside, clear of the other lanes, and swings out only a little before and after.
     """
     raw = np.asarray(points, float)
     n = len(raw)
@@ -67,27 +79,48 @@ def smooth_polyline(
         raise GeometryError(f"road smoothing failed ({res.status})")
     out = np.clip(res.x, r - box, r + box).reshape(2, n).T
     h = float(np.mean(np.hypot(*np.diff(raw, axis=0).T)))
-    limit = max_curvature * h * h
-    bend = np.hypot(*np.diff(out, 2, axis=0).T)  # |second difference| at points 1..n-2
-    tight = np.flatnonzero(bend > limit) + 1
-    if not np.isfinite(limit) or not tight.size:
+    if not np.isfinite(max_curvature):
+        return out
+    tight = np.flatnonzero(_curvature(out) > max_curvature) + 1
+    if not tight.size:
         return out
     near = np.zeros(n, dtype=bool)
     for i in tight:  # the bend and its run-in: the curvature must fall off around it
         near[max(i - _BEND_MARGIN, 1) : min(i + _BEND_MARGIN, n - 2) + 1] = True
     idx = np.flatnonzero(near)
-    # The box lets points slide along the line too: bunched on a bend's inside, the same
-    # second difference is a tighter curvature. Tighten the bound until the true one holds.
+    out = _bend(P, A, r, box, idx, n, h, max_curvature, out)
+    if room is None or _worst_bend(out, idx) <= max_curvature * _CURVATURE_TOLERANCE:
+        return out
+    wide = bound.copy()  # the bends' stretches widened to their room, the rest as before
+    wide[near] = np.maximum(np.broadcast_to(np.asarray(room, float), (n,))[near], bound[near])
+    return _bend(P, A, r, np.tile(wide, 2), idx, n, h, max_curvature, out)
+
+
+def _bend(P, A, r, box, idx, n, h, max_curvature, fallback: np.ndarray) -> np.ndarray:
+    """The smoothing with the bends at points ``idx`` bounded at ``max_curvature`` within
+    ``box``, or as near it as the box allows; ``fallback`` if the solver fails.
+
+    The box lets points slide along the line too: bunched on a bend's inside, the same
+    second difference is a tighter curvature. The bound is tightened until the true one
+    holds (within 1 %), or no longer helps (the box binds)."""
+    limit = max_curvature * h * h
+    best, worst = fallback, math.inf
     for _ in range(_CURVATURE_PASSES):
-        bounded = _curvature_bounded(P, A, r, box, idx, n, limit)
+        bounded = _curvature_bounded(P, A, r, box, idx, n, limit, fallback)
         if bounded is None:
-            return out
-        out = bounded
-        worst = float(np.max(_curvature(out)[idx - 1]))
-        if worst <= max_curvature * 1.01:
+            break
+        previous, worst = worst, _worst_bend(bounded, idx)
+        if worst >= previous:
+            break
+        best = bounded
+        if worst <= max_curvature * _CURVATURE_TOLERANCE or worst > previous / _CURVATURE_TOLERANCE:
             break
         limit *= max_curvature / worst
-    return out
+    return best
+
+
+def _worst_bend(p: np.ndarray, idx: np.ndarray) -> float:
+    return float(np.max(_curvature(p)[idx - 1]))
 
 
 def _curvature(p: np.ndarray) -> np.ndarray:
@@ -98,6 +131,14 @@ def _curvature(p: np.ndarray) -> np.ndarray:
 
 _BEND_MARGIN = 15  # [-] points either side of a too-tight point that get the bound too
 _CURVATURE_PASSES = 4  # [-] solves at most; the second usually holds within 1 %
+_CURVATURE_TOLERANCE = 1.01  # [-] a bend this much over its bound counts as bounded
+_MIN_STEP = 0.9  # [-] share of its length a step keeps along its earlier direction
+# weights of a bend's excess e over its bound (second difference [m]), w1 e + w2 e^2: the
+# linear part an exact penalty, far above the cones' multipliers, so a bend the box
+# allows is bounded exactly; the quadratic part spreads what the box cannot take over
+# the whole bend instead of leaving it at one point
+_EXCESS_WEIGHT = 1e3
+_EXCESS_SPREAD = 1e5
 
 
 def _difference(n: int, order: int) -> sp.csr_matrix:
@@ -107,30 +148,51 @@ def _difference(n: int, order: int) -> sp.csr_matrix:
     return D
 
 
-def _curvature_bounded(P, A, r, box, idx, n, limit) -> np.ndarray | None:
-    """The smoothing QP with ||second difference|| <= ``limit`` at points ``idx``; None
-    when the box does not allow it (the unbounded result is kept)."""
+def _curvature_bounded(P, A, r, box, idx, n, limit, ref) -> np.ndarray | None:
+    """The smoothing QP with ||second difference|| <= ``limit`` at points ``idx`` where
+    the box allows, and as little over it as it allows elsewhere (an exact penalty on
+    each excess); None if the solver fails.
+
+    The bound on a second difference is one on the curvature only while the points keep
+    their spacing; a wide box would let them bunch on a bend's inside instead of
+    rounding it. So each step around the bends keeps at least ``_MIN_STEP`` of its
+    length along the direction it has in ``ref`` (an earlier solution, evenly spaced)."""
     D2 = _difference(n, 2)[idx - 1]  # row i-1 of D2 is the second difference at point i
     zero = sp.csr_matrix(D2.shape)
     m = len(idx)
-    # each cone: (limit, D2x_i, D2y_i); rows interleaved so cone k is rows 3k..3k+2
-    rows = sp.vstack([sp.csr_matrix((m, 2 * n)), -sp.hstack([D2, zero]), -sp.hstack([zero, D2])])
+    # variables: x, y, then one excess e_k >= 0 per bounded point
+    # each cone: (limit + e_k, D2x_i, D2y_i); rows interleaved so cone k is rows 3k..3k+2
+    rows = sp.vstack([sp.hstack([sp.csr_matrix((m, 2 * n)), -sp.eye(m)]),
+                      sp.hstack([-D2, zero, sp.csr_matrix((m, m))]),
+                      sp.hstack([zero, -D2, sp.csr_matrix((m, m))])])  # fmt: skip
     order = np.arange(3 * m).reshape(3, m).T.reshape(-1)
     cones_A = rows.tocsr()[order]
     cones_b = np.zeros(3 * m)
     cones_b[0::3] = limit
+    # steps j -> j + 1 next to a bounded point: -(u_j . (p_{j+1} - p_j)) <= -floor_j
+    j = np.union1d(idx - 1, idx)
+    step = ref[j + 1] - ref[j]
+    length = np.hypot(*step.T)
+    u = step / np.maximum(length, 1e-12)[:, None]
+    D1 = _difference(n, 1)[j]
+    steps_A = -sp.hstack([sp.diags(u[:, 0]) @ D1, sp.diags(u[:, 1]) @ D1,
+                          sp.csr_matrix((len(j), m))])  # fmt: skip
+    steps_b = -_MIN_STEP * np.minimum(length, float(np.median(length)))
+    linear_A = sp.vstack([sp.hstack([A, sp.csr_matrix((A.shape[0], m))]),
+                          sp.hstack([sp.csr_matrix((m, 2 * n)), -sp.eye(m)]),
+                          steps_A])  # fmt: skip
     settings = clarabel.DefaultSettings()
     settings.verbose = False
     solver = clarabel.DefaultSolver(
-        sp.triu(P, format="csc"),
-        -_DEVIATION_WEIGHT * r,
-        sp.vstack([A, cones_A], format="csc"),
-        np.concatenate([r + box, box - r, cones_b]),
-        [clarabel.NonnegativeConeT(A.shape[0])] + [clarabel.SecondOrderConeT(3)] * m,
+        sp.triu(sp.block_diag([P, _EXCESS_SPREAD * sp.eye(m)]), format="csc"),
+        np.concatenate([-_DEVIATION_WEIGHT * r, np.full(m, _EXCESS_WEIGHT)]),
+        sp.vstack([linear_A, cones_A], format="csc"),
+        np.concatenate([r + box, box - r, np.zeros(m), steps_b, cones_b]),
+        [clarabel.NonnegativeConeT(linear_A.shape[0])] + [clarabel.SecondOrderConeT(3)] * m,
         settings,
     )
     sol = solver.solve()
     if str(sol.status) not in ("Solved", "AlmostSolved"):
         return None
-    x = np.asarray(sol.x)
+    x = np.asarray(sol.x)[: 2 * n]
     return np.clip(x, r - box, r + box).reshape(2, n).T

@@ -37,6 +37,10 @@ from sumo_apf.geometry.smoothing import resample, smooth_polyline
 _SPACING = 1.0  # [m] resampling of the chain and of lane shapes; the layout's s grid
 # [m] a corner is rounded off within this box; the tracker follows 0.15 m p90 on top.
 SMOOTHING_BOUND = 0.3
+# [m] per axis: a junction turn tighter than the car can steer may be cut this far inside
+# the box (on the road before and after it, the lane's room beside the car); SUMO draws
+# some urban right turns at r ~ 3 m, and a generated one needed 1.5 m for r = 5.5 m
+JUNCTION_ROOM = 1.5
 _BLEND_LENGTH = 150.0  # [m] the chain moves to a continuing lane over this (or the edge)
 _SEARCH_MARGIN = 30.0  # [m] + 5 %: window of s around an edge's chain position for projection
 _JUNCTION_GAP = 80.0  # [m] a lane absent for at most this between two edges is bridged
@@ -293,7 +297,7 @@ def route_geometry(
     chain = _chain(edges, index, reach)
 
     # The chain's raw points and where each edge starts along them.
-    pieces, starts = [], []
+    pieces, starts, rooms = [], [], []
     n_points = 0
     for i, (r0, r1) in enumerate(chain):
         shape = np.asarray(edges[i][r0].getShape(), float)
@@ -301,12 +305,14 @@ def route_geometry(
             shape = _blend(shape, np.asarray(edges[i][r1].getShape(), float))
         starts.append(n_points)
         pieces.append(shape)
+        rooms.append(np.full(len(shape), 0.5 * (edges[i][r1].getWidth() - vehicle_width)))
         n_points += len(shape)
         if i + 1 < len(edges):
             nxt = edges[i + 1][chain[i + 1][0]]
             conn = next((c for c in _connections(edges[i][r1], [nxt])), None)
             for _vid, vshape in _via_shapes(net, conn) if conn is not None else []:
                 pieces.append(vshape)
+                rooms.append(np.full(len(vshape), JUNCTION_ROOM))
                 n_points += len(vshape)
     points = np.concatenate(pieces)
     arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
@@ -314,7 +320,9 @@ def route_geometry(
     raw, raw_s = resample(points, _SPACING)
     if raw_s[-1] < 2.0 * _SPACING:
         raise GeometryError("the route is too short for a reference line")
-    line = ReferenceLine(smooth_polyline(raw, SMOOTHING_BOUND, max_curvature))
+    # each 1 m point's room: that of the shape point before it
+    room = np.concatenate(rooms)[np.searchsorted(arc, raw_s * arc[-1] / raw_s[-1], "right") - 1]
+    line = ReferenceLine(smooth_polyline(raw, SMOOTHING_BOUND, max_curvature, room))
     # The smoothing's shift of the chain, e(s): taken off every lane's offset below.
     rs, rd = line.to_frenet_window(
         raw[:, 0], raw[:, 1], raw_s - _window(raw_s), raw_s + _window(raw_s)
