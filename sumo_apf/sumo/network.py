@@ -562,36 +562,37 @@ def _route_ends(grid, C, stops, length) -> np.ndarray:
 
 
 def _sections(grid, C, W, V, E, edge_ids) -> list[LaneSection]:
-    """Grid rows merged into sections where the lanes are the same within tolerance."""
+    """Grid rows merged into sections where the lanes are the same within tolerance: a
+    section ends where a row's lanes, route ends or limits change, or its centres or
+    widths move ``_SECTION_TOLERANCE`` from the section's first row."""
+    n_lanes = C.shape[1]
+    present = ~np.isnan(C)
+    lo = present.argmax(axis=1)
+    hi = n_lanes - 1 - present[:, ::-1].argmax(axis=1)
+    column = np.arange(n_lanes)
+    inside = (column >= lo[:, None]) & (column <= hi[:, None])
+    C, W, V, E = (np.where(inside, M, 0.0) for M in (C, W, V, E))
+    for j in np.flatnonzero((inside & ~present).any(axis=1)):
+        # a lane missing between two present ones: interpolated, not a lane to drive on
+        ok, x = present[j], column[inside[j]]
+        ok_x = column[ok]
+        for M in (C, W, V):
+            M[j, x] = np.interp(x, ok_x, M[j, ok_x])
+        E[j, x] = np.where(ok[x], E[j, x], grid[j])
+    changed = np.ones(len(grid), dtype=bool)  # the lanes, their ends or limits change
+    changed[1:] = ((lo[1:] != lo[:-1]) | (hi[1:] != hi[:-1])
+                   | (E[1:] != E[:-1]).any(axis=1) | (V[1:] != V[:-1]).any(axis=1))  # fmt: skip
+    bounds = [*np.flatnonzero(changed).tolist(), len(grid)]
     sections = []
-    prev = None
-    for j in range(len(grid)):
-        present = np.flatnonzero(~np.isnan(C[j]))
-        lo, hi = int(present[0]), int(present[-1])
-        c, w, v, e = (M[j, lo : hi + 1].copy() for M in (C, W, V, E))
-        if np.isnan(c).any():  # a lane missing between two present ones: interpolate
-            ok = ~np.isnan(c)
-            x = np.arange(len(c))
-            c, w, v = (np.interp(x, x[ok], m[ok]) for m in (c, w, v))
-            e = np.where(ok, e, grid[j])  # not a lane to drive on
-        key = (lo, hi, tuple(e.tolist()), tuple(v.tolist()))
-        if (
-            prev is not None
-            and prev[0] == key
-            and np.all(np.abs(prev[1] - c) < _SECTION_TOLERANCE)
-            and np.all(np.abs(prev[2] - w) < _SECTION_TOLERANCE)
-        ):
-            continue
-        prev = (key, c, w)
-        sections.append(
-            LaneSection(
-                float(grid[j]),
-                tuple(w.tolist()),
-                edge_ids[j],
-                tuple(c.tolist()),
-                lo,
-                tuple(v.tolist()),
-                tuple(e.tolist()),
-            )  # fmt: skip
-        )
+    for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+        j = a
+        while j < b:
+            lanes = slice(int(lo[j]), int(hi[j]) + 1)
+            c, w, v, e = (M[j, lanes] for M in (C, W, V, E))
+            sections.append(LaneSection(float(grid[j]), tuple(w.tolist()), edge_ids[j],
+                                        tuple(c.tolist()), int(lo[j]), tuple(v.tolist()),
+                                        tuple(e.tolist())))  # fmt: skip
+            moved = ((np.abs(C[j + 1 : b] - C[j]) >= _SECTION_TOLERANCE).any(axis=1)
+                     | (np.abs(W[j + 1 : b] - W[j]) >= _SECTION_TOLERANCE).any(axis=1))  # fmt: skip
+            j = j + 1 + int(moved.argmax()) if moved.any() else b
     return sections
