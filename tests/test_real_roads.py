@@ -185,3 +185,26 @@ def test_a_route_is_driven_up_to_its_first_u_turn():
     block = ("left1A1", "A1B1", "B1B0", "B0A0", "A0A1", "A1left1")
     assert before_u_turn(net, block) == (block, "")
     assert before_u_turn(net, ("left1A1",)) == (("left1A1",), "")
+
+
+def test_a_turn_tighter_than_the_car_is_cut_but_kept_on_sumos_lane():
+    """The sharp_turn road's right turn (r ~ 3 m in its middle): the reference line bends
+    within the car's steering there, cut up to a lane's width inside, but never further
+    from SUMO's lanes than SUMO keeps a car on a lane (half the lane's and the car's
+    widths: further out moveToXY takes it off the network, out of every driver's view)."""
+    from sumo_apf.config import RoadParams, VehicleParams
+    from sumo_apf.planning.road_speed import steerable_curvature
+
+    net = read_net(ROADS / "sharp_turn/sharp_turn.net.xml")
+    car = VehicleParams()
+    bound = steerable_curvature(car, RoadParams())
+    geo = route_geometry(net, ["WC", "CS"], max_curvature=bound, vehicle_width=car.width)
+    s = np.arange(5.0, geo.line.length - 5.0, 0.25)
+    assert np.max(np.abs(geo.line.curvature(s))) < 1.05 * bound
+    (conn,) = [c for c in net.getEdge("WC").getLanes()[0].getOutgoing()
+               if c.getTo().getID() == "CS"]  # fmt: skip
+    lanes = [net.getEdge("WC").getLanes()[0], net.getLane(conn.getViaLaneID()),
+             net.getEdge("CS").getLanes()[0]]  # fmt: skip
+    pts = np.vstack([resample(np.asarray(ln.getShape()), 0.5)[0] for ln in lanes])
+    _, off = geo.line.to_frenet(pts[:, 0], pts[:, 1])
+    assert 0.5 < np.max(np.abs(off)) < 0.5 * (3.2 + car.width) - 0.25

@@ -41,6 +41,7 @@ SMOOTHING_BOUND = 0.3
 # the box (on the road before and after it, the lane's room beside the car); SUMO draws
 # some urban right turns at r ~ 3 m, and a generated one needed 1.5 m for r = 5.5 m
 JUNCTION_ROOM = 1.5
+_OFF_LANE_MARGIN = 0.3  # [m] kept inside the offset at which SUMO takes a car off its lane
 _BLEND_LENGTH = 150.0  # [m] the chain moves to a continuing lane over this (or the edge)
 _SEARCH_MARGIN = 30.0  # [m] + 5 %: window of s around an edge's chain position for projection
 _JUNCTION_GAP = 80.0  # [m] a lane absent for at most this between two edges is bridged
@@ -148,6 +149,14 @@ def via_lanes(net, via: str) -> list[str]:
         nxt = [c.getViaLaneID() for c in net.getLane(via).getOutgoing() if c.getViaLaneID()]
         via = next((v for v in nxt if v.startswith(":")), "")
     return out
+
+
+def _junction_room(net, via: str, vehicle_width: float) -> float:
+    """[m] per axis, how far a junction lane's turn may be cut (``JUNCTION_ROOM``), but
+    never so far that SUMO takes the car off that lane: placed further from its centre
+    than half the lane's and the car's widths, no driver sees it (moveToXY)."""
+    off_lane = 0.5 * (net.getLane(via).getWidth() + vehicle_width) - _OFF_LANE_MARGIN
+    return min(JUNCTION_ROOM, off_lane / math.sqrt(2.0))
 
 
 def _via_shapes(net, connection) -> list[tuple[str, np.ndarray]]:
@@ -310,9 +319,9 @@ def route_geometry(
         if i + 1 < len(edges):
             nxt = edges[i + 1][chain[i + 1][0]]
             conn = next((c for c in _connections(edges[i][r1], [nxt])), None)
-            for _vid, vshape in _via_shapes(net, conn) if conn is not None else []:
+            for vid, vshape in _via_shapes(net, conn) if conn is not None else []:
                 pieces.append(vshape)
-                rooms.append(np.full(len(vshape), JUNCTION_ROOM))
+                rooms.append(np.full(len(vshape), _junction_room(net, vid, vehicle_width)))
                 n_points += len(vshape)
     points = np.concatenate(pieces)
     arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
