@@ -82,3 +82,22 @@ def test_a_tight_turn_is_capped_by_how_fast_the_steering_can_wind_on():
     rate = vehicle.wheelbase * v * np.abs(np.gradient(kappa, s))
     assert np.max(rate) <= params.steer_rate_share * vehicle.max_steer_rate * 1.05
     assert np.min(v) < math.sqrt(params.max_lateral_accel * r)
+
+
+@pytest.mark.parametrize("turn", [1.0, -1.0])  # left, right
+def test_the_lane_on_a_bends_outside_is_capped_by_its_own_wider_radius(turn):
+    """Two lanes 3.5 m apart on an arc of R = 50 m (lane 1 at d = +3.5, on the left): in a
+    left turn lane 1 is on the inside (r = R - 3.5), in a right turn on the outside
+    (r = R + 3.5); each lane's cap is sqrt(a_lat r) of its own radius."""
+    params = RoadParams()
+    line = _straight_then_arc()
+    if turn < 0:  # the same road mirrored: a right turn
+        pts = np.column_stack(line.to_cartesian(np.arange(0.0, line.length, 0.5), 0.0))
+        line = ReferenceLine(pts * [1.0, -1.0])
+    layout = LaneLayout([LaneSection(0.0, (3.5, 3.5), speed_limits=(40.0, 40.0))])
+    road = RoadSpeed(line, layout, params, VehicleParams())
+    s = np.linspace(320.0, 360.0, 20)
+    for lane, d in ((0, 0.0), (1, 3.5)):
+        r = R - turn * d
+        np.testing.assert_allclose(road.cap(s, lane), math.sqrt(params.max_lateral_accel * r),
+                                   rtol=0.03)  # fmt: skip

@@ -46,16 +46,17 @@ class RoadSpeed:
         self.params = params
         s = np.arange(0.0, line.length + _SPACING, _SPACING)
         s[-1] = min(s[-1], line.length)
-        kappa = np.abs(line.curvature(s))
-        # A car's footprint spans a few metres: the cap holds over the whole bend
-        win = np.lib.stride_tricks.sliding_window_view(
-            np.pad(kappa, _CURVATURE_WINDOW, mode="edge"), 2 * _CURVATURE_WINDOW + 1
-        )
-        kappa = win.max(axis=-1)
+        kappa = line.curvature(s)
         lanes = np.arange(layout.max_lanes)
-        # lane k's own curvature: kappa / (1 - kappa d_k), with d_k its offset
+        # lane k's own curvature: |kappa| / (1 - kappa d_k), with d_k its offset and kappa
+        # signed (> 0 turning left): the lanes on a bend's inside bend tighter
         d = layout.centre(s[:, None], lanes[None, :])
-        lane_kappa = kappa[:, None] / np.maximum(1.0 - kappa[:, None] * d, 0.2)
+        lane_kappa = np.abs(kappa[:, None]) / np.maximum(1.0 - kappa[:, None] * d, 0.2)
+        # A car's footprint spans a few metres: the cap holds over the whole bend
+        lane_kappa = np.lib.stride_tricks.sliding_window_view(
+            np.pad(lane_kappa, ((_CURVATURE_WINDOW, _CURVATURE_WINDOW), (0, 0)), mode="edge"),
+            2 * _CURVATURE_WINDOW + 1, axis=0,
+        ).max(axis=-1)  # fmt: skip
         curve = np.sqrt(params.max_lateral_accel / np.maximum(lane_kappa, 1e-9))
         # |dkappa/ds| over the same window: the steering must wind on over a bend's entry
         rate = np.abs(np.gradient(lane_kappa, s, axis=0))
