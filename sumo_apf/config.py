@@ -389,6 +389,11 @@ class OutcomeParams:
     # stay within 0.26 rad/s of mu g / v (beta' of a few degrees of side slip at ~1 Hz)
     speed_floor: float = 5.0  # [m/s] v in both bounds is at least this: finite at rest; below it
     # the plant is (nearly) kinematic and its side slip is the geometric l_r tan(delta) / L
+    # [s] standing (below stuck_speed) longer than this, the stack's ego is stuck: SUMO's
+    # --time-to-teleport default; a run whose ego waits at a lane end for a gap that never
+    # comes would otherwise last until the simulation's end (none: forever); inf: never
+    stuck_time: float = 300.0
+    stuck_speed: float = 0.1  # [m/s]
 
 
 @dataclass(frozen=True)
@@ -525,7 +530,13 @@ def _validate(cfg: SimConfig) -> None:
             "steer_curvature_share",
             "junction_accel",
         ),
-        "outcome": ("off_road_lane_share", "side_slip_limit", "speed_floor"),
+        "outcome": (
+            "off_road_lane_share",
+            "side_slip_limit",
+            "speed_floor",
+            "stuck_time",
+            "stuck_speed",
+        ),  # fmt: skip
     }
     for section, names in positive.items():
         for name in names:

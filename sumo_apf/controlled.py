@@ -30,7 +30,7 @@ from sumo_apf.control.longitudinal import PreviewPi
 from sumo_apf.drivers import ROUTE_END_MARGIN, FrenetTrack, PlannedEgo, SumoEgo
 from sumo_apf.errors import SimulationError
 from sumo_apf.geometry.footprint import corners, overlaps
-from sumo_apf.outcome import FAILURE_ENDINGS, OutcomeMonitor
+from sumo_apf.outcome import WRECK_ENDINGS, OutcomeMonitor
 from sumo_apf.perception import place_on_road
 from sumo_apf.planning.baseline import StandardPlanner
 from sumo_apf.planning.lane_keep import LaneKeepPlanner
@@ -359,11 +359,11 @@ class ControlledVehicle:
     def release(self, ended_by: str, present: bool) -> None:
         """Give a vehicle still in the simulation back to SUMO: its own speed and lane
         choice from here on. One that left the road or lost control is removed (a wreck
-        SUMO cannot drive on from)."""
+        SUMO cannot drive on from); a stuck one is given back."""
         if not present or self.ego.mode == "sumo":
             return
         self.bridge.unsubscribe()
-        if ended_by in FAILURE_ENDINGS:
+        if ended_by in WRECK_ENDINGS:
             self.api.vehicle.remove(self.vid)
             return
         self.bridge.give_back()

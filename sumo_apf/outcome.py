@@ -14,6 +14,8 @@ Rules (``OutcomeParams``, units SI)::
     lost control:   |r|    > mu g / v_b + yaw_rate_margin,         or
                     |beta| > l_r mu g / v_b^2 + side_slip_limit,   v_b = max(v, speed_floor)
                     for longer than control_time
+    stuck:          speed < stuck_speed for longer than stuck_time (SUMO's time to
+                    teleport; the vehicle is given back to SUMO, which may move it on)
 
 Why these bounds: the tyres bound the lateral acceleration v r of steady cornering by
 mu g, so |r| <= mu g / v; the rear axle's kinematics give beta = l_r r / v - alpha_r, so
@@ -34,7 +36,9 @@ from sumo_apf.config import GRAVITY, OutcomeParams, VehicleParams
 
 LEFT_ROAD = "left the road"
 LOST_CONTROL = "lost control"
-FAILURE_ENDINGS = (LEFT_ROAD, LOST_CONTROL)  # ended_by values of a run with status "failed"
+STUCK = "stuck"
+WRECK_ENDINGS = (LEFT_ROAD, LOST_CONTROL)  # a wreck SUMO cannot drive on from: removed
+FAILURE_ENDINGS = (*WRECK_ENDINGS, STUCK)  # ended_by values of a run with status "failed"
 _EPS_T = 1e-9  # [s] tolerance on "longer than" (clock sums of plant steps)
 
 
@@ -42,9 +46,10 @@ _EPS_T = 1e-9  # [s] tolerance on "longer than" (clock sums of plant steps)
 class OutcomeEvent:
     """Where and when a run failed; ``value`` broke ``threshold`` from ``since_t`` to ``t``."""
 
-    reason: str  # LEFT_ROAD or LOST_CONTROL
-    quantity: str  # "off_road_distance" [m], "yaw_rate" [rad/s] or "side_slip" [rad]
-    unit: str  # unit of value and threshold: "m", "rad/s" or "rad"
+    reason: str  # LEFT_ROAD, LOST_CONTROL or STUCK
+    # "off_road_distance" [m], "yaw_rate" [rad/s], "side_slip" [rad] or "standstill" [s]
+    quantity: str
+    unit: str  # unit of value and threshold: "m", "rad/s", "rad" or "s"
     value: float  # |quantity| at t
     threshold: float  # its bound at t (speed-dependent for the control bounds)
     t: float  # [s] simulation time the run failed
@@ -100,6 +105,7 @@ class OutcomeMonitor:
         self._lr = vehicle.lr  # [m]
         self._off_road: _Onset | None = None
         self._control: _Onset | None = None
+        self._standing: _Onset | None = None
         self._event: OutcomeEvent | None = None
 
     @property
@@ -138,8 +144,8 @@ class OutcomeMonitor:
         lane; inf if no lane is known there); half_lane_width [m] that lane's half width;
         yaw_rate [rad/s]; side_slip [rad] beta = atan2(vy, vx); speed [m/s].
 
-        Returns LEFT_ROAD or LOST_CONTROL once a rule has been broken for longer than its
-        time (and on every later call), else None.
+        Returns LEFT_ROAD, LOST_CONTROL or STUCK once a rule has been broken for longer
+        than its time (and on every later call), else None.
         """
         if self._event is not None:
             return self._event.reason
@@ -166,6 +172,14 @@ class OutcomeMonitor:
 
         if not self.check_control:
             return None
+        if speed < p.stuck_speed:
+            self._standing = self._standing or here
+            stood = t - self._standing.t
+            if stood > p.stuck_time + _EPS_T:
+                return self._fail(STUCK, "standstill", "s", stood, p.stuck_time, here, speed,
+                                  self._standing, p.stuck_time)  # fmt: skip
+        else:
+            self._standing = None
         r_limit, b_limit = self.yaw_rate_limit(speed), self.side_slip_limit(speed)
         r_ratio, b_ratio = abs(yaw_rate) / r_limit, abs(side_slip) / b_limit
         if r_ratio > 1.0 or b_ratio > 1.0:

@@ -301,6 +301,30 @@ def test_short_route_is_driven_to_its_end(tmp_path, step):
     assert summary["solver_failures"] == 0 and traj["lane_offset"].abs().max() < 0.05
 
 
+def test_an_ego_that_stands_too_long_is_stuck(tmp_path):
+    """A one-lane road blocked for good by a stopped car: the ego stops behind it; after
+    outcome.stuck_time at rest the run ends, failed, "stuck" (without an end time and a
+    gap that never comes it had run on for ever)."""
+    import dataclasses
+
+    from sumo_apf.config import default_config
+
+    net = build_net(tmp_path, [("e", 600.0, 1)])
+    cfg = write_cfg(tmp_path, net, '<vehicle id="ego" type="ego_type" depart="0" departPos="10" '
+                    'departSpeed="15"><route edges="e"/></vehicle><vehicle id="blocker" '
+                    'type="car" depart="0" departPos="200"><route edges="e"/><stop lane="e_0" '
+                    'endPos="200" duration="100000"/></vehicle>', step=0.5)  # fmt: skip
+    config = default_config()
+    config = dataclasses.replace(config, outcome=dataclasses.replace(config.outcome,
+                                                                    stuck_time=20.0))  # fmt: skip
+    summary = run(RunRequest(sumocfg=cfg, out_dir=tmp_path / "out", config=config))
+    assert summary["status"] == "failed" and summary["ended_by"] == "stuck"
+    f = summary["failure"]
+    assert f["quantity"] == "standstill" and 20.0 < f["duration_s"] < 21.0
+    assert f["s_m"] < 200.0 - 4.6  # behind the blocker
+    assert summary["simulated_duration_s"] < 60.0
+
+
 # -- 4. a single-lane road ---------------------------------------------------------------------
 
 

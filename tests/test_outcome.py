@@ -20,7 +20,7 @@ from sumo_apf.config import (
 )
 from sumo_apf.errors import ConfigError
 from sumo_apf.metrics import json_safe
-from sumo_apf.outcome import LEFT_ROAD, LOST_CONTROL, OutcomeMonitor, describe
+from sumo_apf.outcome import LEFT_ROAD, LOST_CONTROL, STUCK, OutcomeMonitor, describe
 from sumo_apf.vehicle import ActuatorCommand, EgoPlant
 
 VEH = VehicleParams()
@@ -152,6 +152,25 @@ def test_without_control_checks_only_the_road_counts():
     mon = OutcomeMonitor(PAR, VEH, check_control=False)
     assert feed(mon, 0.0, 5.0, r=3.0, beta=1.0)[0] is None
     assert feed(mon, 5.0, 1.5, off=4.0)[0] == LEFT_ROAD
+
+
+def test_standing_longer_than_sumos_time_to_teleport_is_stuck():
+    """At rest (v below 0.1 m/s) for over outcome.stuck_time (300 s, SUMO's time to
+    teleport) the stack's ego is stuck; moving off in between resets the clock; a run
+    SUMO drives has its own teleports."""
+    mon = monitor(stuck_time=10.0)
+    assert feed(mon, 0.0, 9.9, v=0.0, dt=0.1)[0] is None
+    assert feed(mon, 10.0, 0.2, v=0.5, dt=0.1)[0] is None  # it moved: the clock restarts
+    assert feed(mon, 10.3, 9.9, v=0.05, dt=0.1)[0] is None
+    reason, t = feed(mon, 20.3, 1.0, v=0.05, dt=0.1)
+    assert reason == STUCK and t == pytest.approx(20.4)
+    e = mon.event
+    assert (e.quantity, e.unit, e.threshold) == ("standstill", "s", 10.0)
+    assert e.since_t == pytest.approx(10.3) and e.value == pytest.approx(10.1)
+    assert "stuck at t = 20.40 s" in describe({"ended_by": STUCK, "failure": mon.figures()})
+    sumo_drives = OutcomeMonitor(dataclasses.replace(PAR, stuck_time=10.0), VEH, False)
+    assert feed(sumo_drives, 0.0, 30.0, v=0.0, dt=0.1)[0] is None
+    assert monitor().params.stuck_time == 300.0
 
 
 def test_non_finite_input_is_refused():
