@@ -391,7 +391,7 @@ class OutcomeParams:
     # the plant is (nearly) kinematic and its side slip is the geometric l_r tan(delta) / L
     # [s] standing (below stuck_speed) longer than this, the stack's ego is stuck: SUMO's
     # --time-to-teleport default; a run whose ego waits at a lane end for a gap that never
-    # comes would otherwise last until the simulation's end (none: forever); inf: never
+    # comes would otherwise last until the simulation's end (none: forever)
     stuck_time: float = 300.0
     stuck_speed: float = 0.1  # [m/s]
 
