@@ -536,7 +536,7 @@ def _validate(cfg: SimConfig) -> None:
             "speed_floor",
             "stuck_time",
             "stuck_speed",
-        ),  # fmt: skip
+        ),
     }
     for section, names in positive.items():
         for name in names:

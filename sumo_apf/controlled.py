@@ -27,7 +27,7 @@ import pandas as pd
 from sumo_apf import metrics
 from sumo_apf.config import SimConfig, periods_in_plant_steps
 from sumo_apf.control.longitudinal import PreviewPi
-from sumo_apf.drivers import ROUTE_END_MARGIN, FrenetTrack, PlannedEgo, SumoEgo
+from sumo_apf.drivers import FrenetTrack, PlannedEgo, SumoEgo, at_route_end
 from sumo_apf.errors import SimulationError
 from sumo_apf.geometry.footprint import corners, overlaps
 from sumo_apf.outcome import WRECK_ENDINGS, OutcomeMonitor
@@ -330,7 +330,7 @@ class ControlledVehicle:
         failed = self.outcome.update(t, pose.x, pose.y, s, *self._road_state())
         if failed is not None:
             return failed
-        if s + self._front >= route.line.length - ROUTE_END_MARGIN:
+        if at_route_end(route.line, s + self._front):
             return U_TURN_ENDING if self.turns_back_at else "route completed"
         return None
 

@@ -29,6 +29,11 @@ from sumo_apf.vehicle import ActuatorCommand, EgoPlant
 ROUTE_END_MARGIN = 1.0  # [m] the route counts as completed this close to its end
 
 
+def at_route_end(line: ReferenceLine, front_s: float) -> bool:
+    """Whether a front bumper at ``front_s`` [m] has arrived at the end of the route."""
+    return front_s >= line.length - ROUTE_END_MARGIN
+
+
 class FrenetTrack:
     """The ego's (s, d), each projection searched near the last one (warm start).
 
@@ -183,7 +188,7 @@ class PlannedEgo:
                 s, d = self.frenet(st.x, st.y)
                 lane = self.layout.nearest_lane_at(s, d)
                 clock.lap("ego_frenet")
-                if s + self.cfg.vehicle.cg_to_front >= self.line.length - ROUTE_END_MARGIN:
+                if at_route_end(self.line, s + self.cfg.vehicle.cg_to_front):
                     # arrived: SUMO takes a vehicle off here, in the middle of its step; at
                     # 1 s steps one driven on went up to 13 m into the junction beyond
                     self.tick += p["sumo"] - k

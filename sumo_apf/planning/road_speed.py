@@ -34,6 +34,13 @@ def steerable_curvature(vehicle: VehicleParams, params: RoadParams) -> float:
     return params.steer_curvature_share * math.tan(vehicle.max_steer) / vehicle.wheelbase
 
 
+def _window_max(a: np.ndarray) -> np.ndarray:
+    """Each row of ``a`` (n_s, n_lanes) the largest within +-_CURVATURE_WINDOW rows."""
+    w = _CURVATURE_WINDOW
+    padded = np.pad(a, ((w, w), (0, 0)), mode="edge")
+    return np.lib.stride_tricks.sliding_window_view(padded, 2 * w + 1, axis=0).max(axis=-1)
+
+
 class RoadSpeed:
     def __init__(
         self,
@@ -53,17 +60,10 @@ class RoadSpeed:
         d = layout.centre(s[:, None], lanes[None, :])
         lane_kappa = np.abs(kappa[:, None]) / np.maximum(1.0 - kappa[:, None] * d, 0.2)
         # A car's footprint spans a few metres: the cap holds over the whole bend
-        lane_kappa = np.lib.stride_tricks.sliding_window_view(
-            np.pad(lane_kappa, ((_CURVATURE_WINDOW, _CURVATURE_WINDOW), (0, 0)), mode="edge"),
-            2 * _CURVATURE_WINDOW + 1, axis=0,
-        ).max(axis=-1)  # fmt: skip
+        lane_kappa = _window_max(lane_kappa)
         curve = np.sqrt(params.max_lateral_accel / np.maximum(lane_kappa, 1e-9))
         # |dkappa/ds| over the same window: the steering must wind on over a bend's entry
-        rate = np.abs(np.gradient(lane_kappa, s, axis=0))
-        rate = np.lib.stride_tricks.sliding_window_view(
-            np.pad(rate, ((_CURVATURE_WINDOW, _CURVATURE_WINDOW), (0, 0)), mode="edge"),
-            2 * _CURVATURE_WINDOW + 1, axis=0,
-        ).max(axis=-1)  # fmt: skip
+        rate = _window_max(np.abs(np.gradient(lane_kappa, s, axis=0)))
         steer = params.steer_rate_share * vehicle.max_steer_rate / vehicle.wheelbase
         curve = np.minimum(curve, steer / np.maximum(rate, 1e-9))
         limit = layout.speed_limit(s[:, None], lanes[None, :]) * params.speed_limit_factor
