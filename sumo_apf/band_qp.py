@@ -42,10 +42,14 @@ def solve_banded_qp(
     held: np.ndarray,
     held_values: np.ndarray,
     max_iter: int | None = None,
+    guess: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> QpResult:
     """The QP of the module. ``held``: bool mask of the variables held at
     ``held_values`` (one value per True entry); ``max_iter``: banded solves at most
-    (default 3 n)."""
+    (default 3 n); ``guess``: (at_lo, at_hi) masks of bounds expected active (a previous
+    answer's, ``active_sides``): the method starts from them, those whose multiplier
+    has the wrong sign dropped, instead of from none. One solve where they are the
+    optimum's; the same answer either way."""
     t0 = time.perf_counter()
     n = g.size
     w = bands.shape[0] - 1
@@ -64,8 +68,22 @@ def solve_banded_qp(
     system = _Banded(bands, g, w)
     sign_tol = _SIGN * np.abs(bands).max()
     at_lo, at_hi = np.zeros(n, bool), np.zeros(n, bool)
-    x, ok = system.minimise(x, ~fixed)
+    if guess is not None:
+        at_lo = guess[0] & ~fixed & np.isfinite(lo)
+        at_hi = guess[1] & ~fixed & ~at_lo & np.isfinite(hi)
+        x = np.where(at_lo, lo, np.where(at_hi, hi, x))
+    x, ok = system.minimise(x, ~(fixed | at_lo | at_hi))
     solves = 1
+    while ok and (at_lo | at_hi).any() and solves < max_iter:
+        # a guessed bound whose multiplier has the wrong sign leaves the set, the most
+        # wrong first, until the point is one the dual active set may start from
+        m = system.multipliers(x, at_lo, at_hi)
+        j = int(np.argmin(m))
+        if m[j] >= -sign_tol * max(1.0, float(np.abs(x).max())):
+            break
+        at_lo[j] = at_hi[j] = False
+        x, ok = system.minimise(x, ~(fixed | at_lo | at_hi))
+        solves += 1
     while ok and solves < max_iter:
         free = ~(fixed | at_lo | at_hi)
         below, above = np.where(free, lo - x, 0.0), np.where(free, x - hi, 0.0)
@@ -108,6 +126,13 @@ def solve_banded_qp(
             x[i] = bound
     status = "NumericalError" if not ok else "MaxIterations"
     return _result(np.full(n, np.nan), status, t0, solves, None)
+
+
+def active_sides(res: QpResult, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(at_lo, at_hi): the active bounds of an answer of ``solve_banded_qp``, by side."""
+    active = res.active if res.active is not None else np.zeros(res.x.size, bool)
+    at_lo = active & (np.abs(res.x - lo) <= np.abs(res.x - hi))
+    return at_lo, active & ~at_lo
 
 
 class _Banded:

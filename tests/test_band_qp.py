@@ -13,7 +13,7 @@ import scipy.sparse as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sumo_apf.band_qp import solve_banded_qp
+from sumo_apf.band_qp import active_sides, solve_banded_qp
 from sumo_apf.planning import baseline
 from sumo_apf.planning.gdm import difference, smoothing_settings
 from sumo_apf.qp import ClarabelQp
@@ -65,6 +65,47 @@ def _kkt_holds(bands, g, lo, hi, held, x, tol=1e-9):
     )
 
 
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10_000), n=st.integers(5, 60), w=st.integers(1, 3),
+       noise=st.floats(0.0, 0.3))  # fmt: skip
+def test_a_guessed_active_set_gives_the_same_optimum(seed, n, w, noise):
+    """Started from a guessed set of active bounds (the optimum's, with a share ``noise``
+    of the bounds flipped in or out, either side), the method reaches the optimum it
+    reaches from none: the KKT conditions hold, the same objective; and one solve when
+    the guess is the optimum's own set."""
+    problem = _random_problem(seed, n, w)
+    bands, g, lo, hi, held, values = problem
+    rng = np.random.default_rng(seed + 1)
+    cold = solve_banded_qp(*problem)
+    at_lo, at_hi = active_sides(cold, lo, hi)
+    own = solve_banded_qp(bands, g, lo, hi, held, values, guess=(at_lo, at_hi))
+    assert own.ok and own.iterations == 1
+    np.testing.assert_allclose(own.x, cold.x, rtol=1e-9, atol=1e-9)
+    flip_lo, flip_hi = rng.random(n) < noise, rng.random(n) < noise
+    guess = (at_lo ^ flip_lo, at_hi ^ flip_hi)
+    warm = solve_banded_qp(bands, g, lo, hi, held, values, guess=guess)
+    assert warm.ok and _kkt_holds(bands, g, lo, hi, held, warm.x)
+    f_warm, f_cold = _objective(bands, g, warm.x), _objective(bands, g, cold.x)
+    assert f_warm == pytest.approx(f_cold, rel=1e-9, abs=1e-12)
+
+
+def _random_problem(seed: int, n: int, w: int):
+    """(bands, g, lo, hi, held, values): a random positive definite band-w QP whose
+    bounds bind in places, a tenth of its variables held."""
+    rng = np.random.default_rng(seed)
+    L = np.tril(np.triu(rng.normal(size=(n, n)), -w))  # banded factor: H = L L' + I
+    H = L @ L.T + np.eye(n)
+    H = np.triu(np.tril(H, w), -w)  # (L L' of a band-w L has band 2w: cut, then fix PD)
+    H += np.eye(n) * max(0.0, 1.0 - np.linalg.eigvalsh(H).min())
+    bands = np.zeros((w + 1, n))
+    for k in range(w + 1):
+        bands[w - k, k:] = np.diag(H, k)
+    g = 3.0 * rng.normal(size=n)
+    lo, hi = -rng.uniform(0.0, 1.0, n), rng.uniform(0.0, 1.0, n)
+    held = rng.random(n) < 0.1
+    return bands, g, lo, hi, held, rng.uniform(lo[held], hi[held])
+
+
 def test_a_diagonal_hessian_is_the_clipped_minimiser():
     rng = np.random.default_rng(1)
     n = 50
@@ -114,18 +155,7 @@ def test_path_smoothing_problems_reach_clarabels_optimum(n, ell, change, start, 
 @settings(max_examples=40, deadline=None)
 @given(seed=st.integers(0, 10_000), n=st.integers(5, 60), w=st.integers(1, 3))
 def test_random_banded_problems_reach_clarabels_optimum(seed, n, w):
-    rng = np.random.default_rng(seed)
-    L = np.tril(np.triu(rng.normal(size=(n, n)), -w))  # banded factor: H = L L' + I
-    H = L @ L.T + np.eye(n)
-    H = np.triu(np.tril(H, w), -w)  # (L L' of a band-w L has band 2w: cut, then fix PD)
-    H += np.eye(n) * max(0.0, 1.0 - np.linalg.eigvalsh(H).min())
-    bands = np.zeros((w + 1, n))
-    for k in range(w + 1):
-        bands[w - k, k:] = np.diag(H, k)
-    g = 3.0 * rng.normal(size=n)
-    lo, hi = -rng.uniform(0.0, 1.0, n), rng.uniform(0.0, 1.0, n)
-    held = rng.random(n) < 0.1
-    values = rng.uniform(lo[held], hi[held])
+    bands, g, lo, hi, held, values = _random_problem(seed, n, w)
     res = solve_banded_qp(bands, g, lo, hi, held, values)
     ref = _clarabel(bands, g, lo, hi, held, values)
     assert res.ok and ref.ok

@@ -388,6 +388,65 @@ def test_a_free_road_is_one_uniform_stretch(monkeypatch):
     assert len(calls) <= 5
 
 
+def _crawl_free(field, s0, d0, **kwargs) -> Descent:
+    with pytest.MonkeyPatch.context() as m:
+        m.setattr(gdm, "_centre_crawl", lambda *args: (np.empty(0), False))
+        return descend(field, s0, d0, **kwargs)
+
+
+def _close_descent(a: Descent, b: Descent) -> bool:
+    """The same steps, stops and flags; s to the rounding of the clamp's step (an ulp of
+    it a step); d within the crawl's tolerance."""
+    return (
+        (a.steps, a.converged, a.trapped) == (b.steps, b.converged, b.trapped)
+        and np.array_equal(a.backward, b.backward)
+        and np.abs(a.s - b.s).max() <= 1e-12
+        and np.abs(a.d - b.d).max() <= gdm.CRAWL_TOLERANCE
+    )
+
+
+@settings(max_examples=120, deadline=None)
+@given(
+    layout=st.sampled_from([TWO, VARYING]),
+    speed=st.floats(5.0, 30.0),
+    ahead=st.floats(20.0, 90.0),
+    offset=st.sampled_from([0.0, 1e-10, -3e-11, 1e-7, 0.05, 0.4]),
+    second=st.none() | st.tuples(st.floats(-10.0, 120.0), st.sampled_from([0.0, 4.0])),
+    standard=st.booleans(),
+)
+def test_a_crawl_along_the_centre_is_the_plain_loops_path(
+    layout, speed, ahead, offset, second, standard
+):
+    """A car (nearly) dead ahead in the ego's lane: the clamp crawls the path into it at
+    gamma eta a step, zig-zagging off the centre by ~1e-10 m. Appended at once, the crawl
+    gives the plain loop's steps, stops and flags, its s to the last bits and its d within
+    CRAWL_TOLERANCE; an offset car, whose push is more than a sliver, is left to the loop."""
+    obs = (obstacle(ahead, d=offset),)
+    if second is not None:
+        obs += (obstacle(second[0], d=second[1]),)
+    f = HazardField(P, layout, speed, 0, obs)
+    kwargs = {"goal_s": 100.0, "footprint": (2.4, 0.9)} if standard else {}
+    assert _close_descent(descend(f, 0.0, 0.0, **kwargs), _crawl_free(f, 0.0, 0.0, **kwargs))
+
+
+def test_a_car_dead_ahead_is_crawled_to_in_one_go(monkeypatch):
+    """The standard method's descent towards a car 60 m ahead in its lane (1e-10 m off
+    the centre, as SUMO's positions are): trapped ~280 steps later after a crawl of
+    ~200 steps of gamma eta, found with a handful of plain-float field evaluations."""
+    f = HazardField(P, TWO, V_S1, 0, (obstacle(60.0, d=1e-10),))
+    calls = []
+    evaluate = HazardField.gradient_hessian_at
+    monkeypatch.setattr(HazardField, "gradient_hessian_at",
+                        lambda self, s, d: calls.append(s) or evaluate(self, s, d))  # fmt: skip
+    raw = descend(f, 0.0, 0.0, goal_s=100.0, footprint=(2.4, 0.9))
+    crawl = np.isclose(np.diff(raw.s), P.step_length * P.min_forward_share, rtol=1e-12)
+    assert raw.trapped and not raw.converged and crawl.sum() > 150
+    assert raw.s[-1] >= 60.0 - 0.5 * 4.6 - 2.4  # in the box grown by the ego's half length
+    assert len(calls) <= 10
+    monkeypatch.undo()
+    assert _close_descent(raw, _crawl_free(f, 0.0, 0.0, goal_s=100.0, footprint=(2.4, 0.9)))
+
+
 @settings(max_examples=200, deadline=None)
 @given(
     s=st.floats(-30.0, 160.0),

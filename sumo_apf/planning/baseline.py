@@ -65,7 +65,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from sumo_apf.band_qp import solve_banded_qp
+from sumo_apf.band_qp import active_sides, solve_banded_qp
 from sumo_apf.config import ApfParams, BaselineParams, SimConfig, VehicleParams
 from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
@@ -246,6 +246,9 @@ class ReplannedSmoother:
             self._jerk_bands[3 - k, k:] = self._jerk.diagonal(k)
         self._held = np.zeros(n, bool)  # d_0, d_1 (the slope) and the last three
         self._held[[0, 1, n - 3, n - 2, n - 1]] = True
+        # the last plan's active bounds (at_lo, at_hi) on the grid from the ego: the path's
+        # bounds follow the cars around it, which move with the ego more than the road
+        self._last_set: tuple[np.ndarray, np.ndarray] | None = None
 
     def smooth(
         self, field: HazardField, raw: Descent, speed: float, start_slope: float,
@@ -272,7 +275,9 @@ class ReplannedSmoother:
         d_end = float(raw.d[-1])
         bands = 2.0 * h * (self._eye_bands / ell**3 + self._jerk_bands * ell**3)
         held = np.array([d0, d0 + start_slope * h, d_end, d_end, d_end])
-        res = solve_banded_qp(bands, -2.0 * h * y / ell**3, lo, hi, self._held, held)
+        res = solve_banded_qp(bands, -2.0 * h * y / ell**3, lo, hi, self._held, held,
+                              guess=self._last_set)  # fmt: skip
+        self._last_set = active_sides(res, lo, hi) if res.ok else None
         if not res.ok:  # clarabel on the same QP
             # objective divided by ell^3 (as gdm: the balance clarabel solves most accurately)
             P_data = 2.0 * h * (self._eye_data / ell**3 + self._jerk_data * ell**3)

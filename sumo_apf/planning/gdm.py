@@ -22,7 +22,11 @@
    point ahead, with a trap box grown by the ego's size (``descend``'s parameters).
    Where there is no lateral force and the field is the same along s (a lane centre
    with nothing in reach: most of a path), the step repeats; those steps are appended at
-   once (``_uniform_run``), the same floats as the loop's.
+   once (``_uniform_run``), the same floats as the loop's. Where a car dead ahead pushes
+   the path back along the target centre, the clamp crawls at gamma eta a step with a
+   lateral zig-zag of ~1e-10 m (up to ~260 steps of a trapped standard-method path):
+   those steps too are appended at once (``_centre_crawl``), on the centre, the loop's
+   points within CRAWL_TOLERANCE.
 
 2. Smoothing (``smooth``). The raw polyline has a corner at every step and, in this
    field, crosses the lane line almost as a step where |s - s_o| ~ S_d (there A(s) has
@@ -182,8 +186,20 @@ def descend(
         if norm == 0.0:
             trapped = True
             break
+        clamped = fs < eta * norm
         fs = max(fs, eta * norm)  # F_s / |F| >= eta: s always increases
         ds = gamma * fs / norm
+        if clamped and d == d_t and _may_crawl(gs, gd, ds, eta, scale):
+            run, trapped = _centre_crawl(field, s, d, ds, eta, goal_s, boxes, p.max_steps - steps)
+            if run.size:
+                steps += run.size
+                out_s += run.tolist()
+                out_d += [d] * run.size
+                backward += [True] * (run.size - 1)
+                s = out_s[-1]
+                if trapped:
+                    break
+                continue
         dd = ds * fd / (fs + ds * max(hdd, 0.0))  # = gamma F_d / |F| where d2P/dd2 <= 0
         if (d_t - d) * (d_t - d - dd) < 0.0:  # would cross the target centre: land on it
             dd = d_t - d
@@ -379,6 +395,69 @@ def _uniform_run(field: HazardField, s: float, d: float, ds: float, goal_s: floa
         return np.empty(0)
     run = np.cumsum(np.concatenate(([s], np.full(n, ds))))[1:]  # sequential sums
     return run[: np.searchsorted(run, bound)]
+
+
+CRAWL_TOLERANCE = 1e-9  # [m] the largest lateral step off the centre a crawl leaves out
+
+
+def _may_crawl(gs, gd, ds: float, eta: float, scale: float):
+    """Whether clamped steps from the target centre with this gradient (the loop's, goal
+    term included; floats or arrays) are steps of a centre crawl (``_centre_crawl``):
+    pushed back, and a lateral step within CRAWL_TOLERANCE that P_A's pull undoes."""
+    lateral = abs(gd)
+    return (gs >= 1e-6) & (gs <= 100.0) & (lateral <= 0.5 / scale) & (
+        ds * lateral <= CRAWL_TOLERANCE * eta * gs
+    )
+
+
+def _centre_crawl(
+    field: HazardField, s: float, d: float, ds: float, eta: float, goal_s: float | None,
+    boxes: list, budget: int,
+) -> tuple[np.ndarray, bool]:  # fmt: skip
+    """(points, trapped): the descent's next points while it crawls along the target
+    lane's centre d [m] from s [m], ds [m] a step: the s of a car dead ahead.
+
+    There the obstacle pushes back (F_s < 0), the clamp holds every step at gamma eta,
+    and the lateral force is a sliver (|F_d| <= 1/(2 x attraction_scale), the lateral
+    step <= CRAWL_TOLERANCE): each step off the centre lands back on it the step after
+    (P_A's pull, 1/attraction_scale, is the larger), the loop's zig-zag of 1e-10 m in S2
+    over up to ~260 steps of a trapped path. The crawl's points are s + k ds on the centre:
+    the loop's to the rounding of the clamp's ds and within CRAWL_TOLERANCE in d. It ends
+    on the loop's own stops (a trap box: trapped; before the goal, the next lane section,
+    the step budget) or at the first point where the conditions fail; it ends on an
+    even point, where the loop's zig-zag is back on the centre exactly, unless trapped.
+    Empty where it would not cover 2 points."""
+    end = field.centre_section_end(s, d)
+    if end is None:
+        return np.empty(0), False
+    bound = end - UNIFORM_MARGIN
+    if goal_s is not None:
+        bound = min(bound, goal_s - UNIFORM_MARGIN)
+    aim, scale = field.aim_s, field.params.attraction_scale
+    hits = [(bs, hl) for bs, bd, hl, hw in boxes if abs(d - bd) <= hw]  # the loop's test
+    for bs, hl in hits:  # past the first box ahead there is nothing to look at
+        if s < bs + hl:
+            bound = min(bound, max(bs - hl, s) + 2.0 * ds)
+    n = min(int((bound - s) / ds) + 1, budget)
+    if n < 2:
+        return np.empty(0), False
+    grid = np.cumsum(np.concatenate(([s], np.full(n, ds))))  # s + k ds, as the loop adds
+    at, new = grid[:-1], grid[1:]  # the points the steps start from, and where they end
+    gs, gd = field.centre_gradient(at, d)
+    if goal_s is not None:
+        if aim is not None:
+            gs -= np.sign(at - aim) / scale
+        gs -= 1.0 / scale
+    ok = _may_crawl(gs, gd, ds, eta, scale) & (new < bound)
+    trap = np.zeros(n, bool)
+    for bs, hl in hits:
+        trap |= np.abs(new - bs) <= hl
+    stop = np.flatnonzero(~ok | trap)
+    i = int(stop[0]) if stop.size else n
+    if i < n and ok[i] and trap[i]:
+        return new[: i + 1], True
+    keep = i - i % 2  # the zig-zag's last point on the centre
+    return (new[:keep] if keep >= 2 else np.empty(0)), False
 
 
 def _next_section_start(field: HazardField, s: float) -> float:
