@@ -10,6 +10,7 @@ sum of the fastest times over the run's steps) and the per-plan p50 / p90 / p99.
     python tools/bench_plans.py                       # every paper scenario, both planners
     python tools/bench_plans.py --scenarios s2 s4 --planners standard --repeats 7
     python tools/bench_plans.py --source /tmp/base    # another checkout, for before/after
+    python tools/bench_plans.py --scenarios --network path/to/road.sumocfg:EGO_ID
 
 Recording and replay happen in the same process, so timings exclude SUMO, perception and
 the tracker. A replay plans what the run planned (tests/test_bench_plans.py).
@@ -47,8 +48,11 @@ class Recording:
     steps: int  # SUMO steps of the run
 
 
-def record(config: Path, planner: str, end: float | None = None) -> Recording:
-    """Every plan of one run of ``config`` with ``planner`` (to ``end`` [s])."""
+def record(
+    config: Path, planner: str, end: float | None = None, ego: str | None = None
+) -> Recording:
+    """Every plan of one run of ``config`` with ``planner`` (to ``end`` [s]; ``ego``
+    for a .sumocfg: the vehicle that is the ego)."""
     from sumo_apf import cli, controlled
 
     cls = controlled.PLANNERS[planner]
@@ -70,6 +74,8 @@ def record(config: Path, planner: str, end: float | None = None) -> Recording:
             args = ["run", str(config), "--out", str(Path(tmp) / "run"), "--planner", planner]
             if end is not None:
                 args += ["--end", str(end)]
+            if ego is not None:
+                args += ["--ego", ego]
             with contextlib.redirect_stdout(io.StringIO()):
                 cli.main(args)
             summary = json.loads((Path(tmp) / "run" / "summary.json").read_text())
@@ -92,12 +98,14 @@ def replay(rec: Recording, repeats: int) -> tuple[np.ndarray, list]:
     return best, plans
 
 
-def measure(scenarios, planners, repeats: int) -> dict:
+def measure(scenarios, networks, planners, repeats: int) -> dict:
+    """{"name/planner": figures} of the paper scenarios and the (.sumocfg, ego) networks."""
     out = {}
-    for name in scenarios:
-        config = ROOT / "scenarios" / f"paper_{name}.toml"
+    runs = [(name, ROOT / "scenarios" / f"paper_{name}.toml", None) for name in scenarios]
+    runs += [(Path(cfg).stem, Path(cfg), ego) for cfg, ego in networks]
+    for name, config, ego in runs:
         for planner in planners:
-            rec = record(config, planner)
+            rec = record(config, planner, ego=ego)
             ms = 1e3 * replay(rec, repeats)[0]
             out[f"{name}/{planner}"] = {
                 "plans": len(rec.inputs),
@@ -111,29 +119,40 @@ def measure(scenarios, planners, repeats: int) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--scenarios", nargs="+", default=list(SCENARIOS), choices=SCENARIOS)
+    ap.add_argument("--scenarios", nargs="*", default=list(SCENARIOS), choices=SCENARIOS)
     ap.add_argument("--planners", nargs="+", default=["apf", "standard"],
                     choices=["apf", "standard", "lane-keep"])  # fmt: skip
+    ap.add_argument("--network", action="append", default=[], metavar="CFG[:EGO]",
+                    help="also this .sumocfg, ego id EGO (default: ego); repeatable")  # fmt: skip
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--source", type=Path, help="measure the sumo_apf package of this checkout")
     ap.add_argument("--json", type=Path, help="write the figures here")
     args = ap.parse_args(argv)
     if args.repeats < 1:
         ap.error("--repeats must be >= 1")
+    networks = []
+    for spec in args.network:
+        cfg, _, ego = spec.partition(":")
+        if not Path(cfg).is_file():
+            ap.error(f"--network {spec}: no such file {cfg}")
+        networks.append((str(Path(cfg).resolve()), ego or "ego"))
     if args.source is not None:  # the same script on the other checkout's package
         env = dict(os.environ, PYTHONPATH=str(args.source.resolve()))
         cmd = [sys.executable, str(Path(__file__).resolve()), "--scenarios", *args.scenarios,
                "--planners", *args.planners, "--repeats", str(args.repeats)]  # fmt: skip
+        for cfg, ego in networks:
+            cmd += ["--network", f"{cfg}:{ego}"]
         if args.json is not None:
             cmd += ["--json", str(args.json.resolve())]
         return subprocess.run(cmd, env=env, cwd=args.source).returncode
-    results = measure(args.scenarios, args.planners, args.repeats)
+    results = measure(args.scenarios, networks, args.planners, args.repeats)
     import sumo_apf
 
     print(f"package: {Path(sumo_apf.__file__).parent}; fastest of {args.repeats} replays")
-    print(f"{'':16} {'plans':>6} {'ms/step':>8} {'p50':>7} {'p90':>7} {'p99':>7}")
+    width = max(len(key) for key in results)
+    print(f"{'':{width}} {'plans':>6} {'ms/step':>8} {'p50':>7} {'p90':>7} {'p99':>7}")
     for key, row in results.items():
-        print(f"{key:16} {row['plans']:6d} {row['per_step_ms']:8.3f} {row['p50_ms']:7.3f} "
+        print(f"{key:{width}} {row['plans']:6d} {row['per_step_ms']:8.3f} {row['p50_ms']:7.3f} "
               f"{row['p90_ms']:7.3f} {row['p99_ms']:7.3f}")  # fmt: skip
     if args.json is not None:
         args.json.write_text(json.dumps(results, indent=2))
