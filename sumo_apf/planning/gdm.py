@@ -423,17 +423,19 @@ def _centre_crawl(
     (P_A's pull, 1/attraction_scale, is the larger), the loop's zig-zag of 1e-10 m in S2
     over up to ~260 steps of a trapped path. The crawl's points are s + k ds on the centre:
     the loop's to the rounding of the clamp's ds and within CRAWL_TOLERANCE in d. It ends
-    on the loop's own stops (a trap box: trapped; before the goal, the next lane section,
-    the step budget) or at the first point where the conditions fail; it ends on an
-    even point, where the loop's zig-zag is back on the centre exactly, unless trapped.
+    on the loop's own stops (a trap box: trapped; before the goal or the aim point, the
+    next lane section, the step budget) or at the first point where the conditions
+    fail, on an even point, where the loop's zig-zag is back on the centre exactly.
     Empty where it would not cover 2 points."""
     end = field.centre_section_end(s, d)
     if end is None:
         return np.empty(0), False
+    aim, scale = field.aim_s, field.params.attraction_scale
     bound = end - UNIFORM_MARGIN
     if goal_s is not None:
         bound = min(bound, goal_s - UNIFORM_MARGIN)
-    aim, scale = field.aim_s, field.params.attraction_scale
+    elif aim is not None:  # past the aim point on the centre the loop has converged
+        bound = min(bound, aim - UNIFORM_MARGIN)
     hits = [(bs, hl) for bs, bd, hl, hw in boxes if abs(d - bd) <= hw]  # the loop's test
     for bs, hl in hits:  # past the first box ahead there is nothing to look at
         if s < bs + hl:
