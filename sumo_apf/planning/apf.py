@@ -308,36 +308,6 @@ class HazardField:
                 bound = min(bound, lo)
         return max(bound, s)
 
-    def centre_section_end(self, s: float, d: float) -> float | None:
-        """[m] where the lane section at s ends, if d [m] is exactly the target lane's
-        centre there (the d of ``gradient_hessian_at``'s P_A), else None."""
-        starts, secs = self._sections
-        k = max(bisect.bisect_right(starts, s) - 1, 0)
-        sec = secs[k]
-        n = len(sec.widths)
-        if d != sec.centres[min(max(self.target_lane - sec.first_lane, 0), n - 1)]:
-            return None
-        return starts[k + 1] if k + 1 < len(starts) else math.inf
-
-    def centre_gradient(self, s: np.ndarray, d: float) -> tuple[np.ndarray, np.ndarray]:
-        """(dP_U/ds, dP_U/dd) at the points s [m] on a lane centre d [m] of one section
-        (``centre_section_end``): there A(d), its slope and P_A's lateral term are 0, so
-        P_A's s-term and P_O are what is left. ``gradient_hessian_at``'s expressions on
-        arrays (np.exp may differ from math.exp in the last bit)."""
-        (obstacles, obstacle_s, half_offset, _, _, scale, neg_c1, c2, twice_pt,
-         one_less_pt, two_c1, two_c2, _, cutoff) = self._point_terms  # fmt: skip
-        gs, gd = np.zeros_like(s), np.zeros_like(s)
-        if obstacles:
-            gs += np.sign(s - obstacle_s[0] - half_offset) / scale
-        for o_s, o_d in obstacles:
-            ds, dd = s - o_s, d - o_d
-            e = neg_c1 * ds * ds - c2 * dd * dd
-            g = np.exp(np.maximum(e, cutoff))
-            g = np.where((e >= cutoff) & (g > twice_pt), g / one_less_pt, 0.0)
-            gs -= two_c1 * ds * g
-            gd -= two_c2 * dd * g
-        return gs, gd
-
     def gradient_hessian_at(self, s: float, d: float) -> tuple[float, float, float]:
         """(dP_U/ds, dP_U/dd, d2P_U/dd2) at one point, in plain floats.
 

@@ -190,7 +190,8 @@ def descend(
         fs = max(fs, eta * norm)  # F_s / |F| >= eta: s always increases
         ds = gamma * fs / norm
         if clamped and d == d_t and _may_crawl(gs, gd, ds, eta, scale):
-            run, trapped = _centre_crawl(field, s, d, ds, eta, goal_s, boxes, p.max_steps - steps)
+            run, trapped = _centre_crawl(field, s, d, ds, eta, goal_s, boxes,
+                                         p.max_steps - steps, s_next_section)  # fmt: skip
             if run.size:
                 steps += run.size
                 out_s += run.tolist()
@@ -405,14 +406,17 @@ def _may_crawl(gs, gd, ds: float, eta: float, scale: float):
     term included; floats or arrays) are steps of a centre crawl (``_centre_crawl``):
     pushed back, and a lateral step within CRAWL_TOLERANCE that P_A's pull undoes."""
     lateral = abs(gd)
-    return (gs >= 1e-6) & (gs <= 100.0) & (lateral <= 0.5 / scale) & (
-        ds * lateral <= CRAWL_TOLERANCE * eta * gs
+    return (
+        (gs >= 1e-6)
+        & (gs <= 100.0)
+        & (lateral <= 0.5 / scale)
+        & (ds * lateral <= CRAWL_TOLERANCE * eta * gs)
     )
 
 
 def _centre_crawl(
     field: HazardField, s: float, d: float, ds: float, eta: float, goal_s: float | None,
-    boxes: list, budget: int,
+    boxes: list, budget: int, section_end: float,
 ) -> tuple[np.ndarray, bool]:  # fmt: skip
     """(points, trapped): the descent's next points while it crawls along the target
     lane's centre d [m] from s [m], ds [m] a step: the s of a car dead ahead.
@@ -427,11 +431,8 @@ def _centre_crawl(
     next lane section, the step budget) or at the first point where the conditions
     fail, on an even point, where the loop's zig-zag is back on the centre exactly.
     Empty where it would not cover 2 points."""
-    end = field.centre_section_end(s, d)
-    if end is None:
-        return np.empty(0), False
     aim, scale = field.aim_s, field.params.attraction_scale
-    bound = end - UNIFORM_MARGIN
+    bound = section_end - UNIFORM_MARGIN  # (the target centre may move at the next one)
     if goal_s is not None:
         bound = min(bound, goal_s - UNIFORM_MARGIN)
     elif aim is not None:  # past the aim point on the centre the loop has converged
@@ -445,7 +446,10 @@ def _centre_crawl(
         return np.empty(0), False
     grid = np.cumsum(np.concatenate(([s], np.full(n, ds))))  # s + k ds, as the loop adds
     at, new = grid[:-1], grid[1:]  # the points the steps start from, and where they end
-    gs, gd = field.centre_gradient(at, d)
+    # on the centre A(d), its slope and P_A's lateral term are 0: P_A's s-term and P_O
+    # are the gradient (their array forms; the same as the loop's to the rounding)
+    _, gs, gd = field.repulsion(at, d)
+    gs = gs + field.attraction(at, d)[1]
     if goal_s is not None:
         if aim is not None:
             gs -= np.sign(at - aim) / scale
