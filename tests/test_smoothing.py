@@ -59,3 +59,47 @@ def test_more_room_never_makes_a_turn_tighter(radius):
     raw = right_turn(radius, angle=2.0)
     peaks = [peak_curvature(smooth_polyline(raw, BOUND, KAPPA, room)) for room in (0.3, 0.8, 1.5)]
     assert peaks[0] >= peaks[1] - 1e-3 >= peaks[2] - 2e-3
+
+
+def corners(origin: tuple[float, float]) -> np.ndarray:
+    """An OpenStreetMap-like way far from the origin (UTM-sized coordinates): straights
+    of 60 m with corners of 30-60 degrees, resampled at 1 m and rounded to SUMO's 1 cm."""
+    heading = np.cumsum(np.radians([0.0, 45.0, -30.0, 45.0, 60.0]))
+    legs = 60.0 * np.column_stack([np.cos(heading), np.sin(heading)])
+    pts = np.asarray(origin) + np.vstack([[0.0, 0.0], np.cumsum(legs, axis=0)])
+    return np.round(resample(pts, 1.0)[0], 2)
+
+
+def test_the_box_smoothing_is_its_qps_optimum_far_from_the_origin():
+    """The least sum of squared third differences plus the deviation term, each point
+    within the box: KKT holds per axis (zero gradient where a point is free, the sign
+    that pushes against the box where it is held). Solved in absolute coordinates,
+    clarabel's relative tolerance left these corners centimetres off it."""
+    from sumo_apf.geometry.smoothing import _DEVIATION_WEIGHT, _difference
+
+    raw = corners((512_345.0, 5_804_321.0))
+    out = smooth_polyline(raw, BOUND)
+    move = out - raw
+    assert np.max(np.abs(move)) <= BOUND + 1e-8  # (1 ulp of 5.8e6 m is 1e-9 m)
+    D = _difference(len(raw), 3)
+    held = np.abs(np.abs(move) - BOUND) < 1e-8
+    assert held.any()  # the corners use the whole box
+    for axis in range(2):
+        gradient = D.T @ (D @ out[:, axis]) + _DEVIATION_WEIGHT * move[:, axis]
+        free = ~held[:, axis]
+        assert np.max(np.abs(gradient[free])) < 1e-6  # (clarabel's: 0.7-1.0)
+        pushes = -np.sign(move[~free, axis]) * gradient[~free]
+        assert np.all(pushes >= 0.0)
+    # the same road at the origin is the same smoothing (to rounding)
+    at_origin = smooth_polyline(raw - raw[0], BOUND) + raw[0]
+    assert np.max(np.abs(at_origin - out)) < 1e-6
+
+
+def test_clarabel_takes_over_the_box_smoothing_with_the_same_answer(monkeypatch):
+    """Where the banded solves run out (one allowed here, the corners need more)."""
+    from sumo_apf.geometry import smoothing
+
+    raw = corners((512_345.0, 5_804_321.0))
+    banded = smooth_polyline(raw, BOUND)
+    monkeypatch.setattr(smoothing, "_MAX_BAND_SOLVES", 1)
+    assert np.max(np.abs(smooth_polyline(raw, BOUND) - banded)) < 1e-4  # its tolerance

@@ -17,6 +17,7 @@ import clarabel
 import numpy as np
 import scipy.sparse as sp
 
+from sumo_apf.band_qp import solve_banded_qp
 from sumo_apf.errors import GeometryError
 from sumo_apf.qp import PersistentQp
 
@@ -67,23 +68,21 @@ def smooth_polyline(
     bound = np.broadcast_to(np.asarray(bound, float), (n,))
     if n < 5 or np.all(bound <= 0.0):
         return raw.copy()
-    r = raw.T.reshape(-1)  # x then y
-    box = np.tile(bound, 2)
     D = _difference(n, 3)
     H = (D.T @ D + _DEVIATION_WEIGHT * sp.eye(n)).tocsc()
-    P = sp.block_diag([H, H], format="csc")
-    eye = sp.eye(2 * n, format="csc")
-    A = sp.vstack([eye, -eye], format="csc")
-    res = PersistentQp(P, A).solve(-_DEVIATION_WEIGHT * r, np.concatenate([r + box, box - r]))
-    if not res.ok:
-        raise GeometryError(f"road smoothing failed ({res.status})")
-    out = np.clip(res.x, r - box, r + box).reshape(2, n).T
-    h = float(np.mean(np.hypot(*np.diff(raw, axis=0).T)))
+    out = raw + np.column_stack([_box_moves(H, D.T @ (D @ raw[:, axis]), bound)
+                                 for axis in range(2)])  # fmt: skip
     if not np.isfinite(max_curvature):
         return out
     tight = np.flatnonzero(_curvature(out) > max_curvature) + 1
     if not tight.size:
         return out
+    r = raw.T.reshape(-1)  # x then y
+    box = np.tile(bound, 2)
+    P = sp.block_diag([H, H], format="csc")
+    eye = sp.eye(2 * n, format="csc")
+    A = sp.vstack([eye, -eye], format="csc")
+    h = float(np.mean(np.hypot(*np.diff(raw, axis=0).T)))
     near = np.zeros(n, dtype=bool)
     for i in tight:  # the bend and its run-in: the curvature must fall off around it
         near[max(i - _BEND_MARGIN, 1) : min(i + _BEND_MARGIN, n - 2) + 1] = True
@@ -94,6 +93,28 @@ def smooth_polyline(
     wide = bound.copy()  # the bends' stretches widened to their room, the rest as before
     wide[near] = np.maximum(np.broadcast_to(np.asarray(room, float), (n,))[near], bound[near])
     return _bend(P, A, r, np.tile(wide, 2), idx, n, h, max_curvature, out)
+
+
+def _box_moves(H: sp.csc_matrix, g: np.ndarray, bound: np.ndarray) -> np.ndarray:
+    """One axis's moves m = p - raw within +-``bound``: the least 1/2 m'Hm + g'm (g = H raw
+    less the deviation term's). In the moves, not the coordinates: with coordinates of
+    ~1e3 m in the objective, clarabel's relative tolerances left corners up to 3.6 cm
+    (an objective 0.5 % over) off the optimum. By the banded dual active set (the box
+    binds at a few corners: 2-6 banded solves, ~10x faster than clarabel on the same
+    QP), clarabel where it does not finish."""
+    n = g.size
+    bands = np.zeros((4, n))
+    for k in range(4):
+        bands[3 - k, k:] = H.diagonal(k)
+    res = solve_banded_qp(bands, g, -bound, bound, np.zeros(n, bool), np.zeros(0),
+                          max_iter=_MAX_BAND_SOLVES)  # fmt: skip
+    if not res.ok:
+        eye = sp.eye(n, format="csc")
+        res = PersistentQp(H, sp.vstack([eye, -eye], format="csc")).solve(
+            g, np.concatenate([bound, bound]))
+    if not res.ok:
+        raise GeometryError(f"road smoothing failed ({res.status})")
+    return np.clip(res.x, -bound, bound)
 
 
 def _bend(P, A, r, box, idx, n, h, max_curvature, fallback: np.ndarray) -> np.ndarray:
@@ -129,6 +150,8 @@ def _curvature(p: np.ndarray) -> np.ndarray:
     return np.hypot(*np.diff(p, 2, axis=0).T) / np.maximum(h[:-1] * h[1:], 1e-12)
 
 
+# [-] banded solves per axis before clarabel takes over (about one per bound the box holds)
+_MAX_BAND_SOLVES = 200
 _BEND_MARGIN = 15  # [-] points either side of a too-tight point that get the bound too
 _CURVATURE_PASSES = 4  # [-] solves at most; the second usually holds within 1 %
 _CURVATURE_TOLERANCE = 1.01  # [-] a bend this much over its bound counts as bounded
@@ -183,16 +206,19 @@ def _curvature_bounded(P, A, r, box, idx, n, limit, ref) -> np.ndarray | None:
                           steps_A])  # fmt: skip
     settings = clarabel.DefaultSettings()
     settings.verbose = False
+    P_all = sp.block_diag([P, _EXCESS_SPREAD * sp.eye(m)], format="csc")
+    A_all = sp.vstack([linear_A, cones_A], format="csc")
+    # solved in the moves z = x - x0 from the raw points (see ``_box_moves``)
+    x0 = np.concatenate([r, np.zeros(m)])
+    q = np.concatenate([-_DEVIATION_WEIGHT * r, np.full(m, _EXCESS_WEIGHT)])
+    b = np.concatenate([r + box, box - r, np.zeros(m), steps_b, cones_b])
     solver = clarabel.DefaultSolver(
-        sp.triu(sp.block_diag([P, _EXCESS_SPREAD * sp.eye(m)]), format="csc"),
-        np.concatenate([-_DEVIATION_WEIGHT * r, np.full(m, _EXCESS_WEIGHT)]),
-        sp.vstack([linear_A, cones_A], format="csc"),
-        np.concatenate([r + box, box - r, np.zeros(m), steps_b, cones_b]),
+        sp.triu(P_all, format="csc"), q + P_all @ x0, A_all, b - A_all @ x0,
         [clarabel.NonnegativeConeT(linear_A.shape[0])] + [clarabel.SecondOrderConeT(3)] * m,
         settings,
     )
     sol = solver.solve()
     if str(sol.status) not in ("Solved", "AlmostSolved"):
         return None
-    x = np.asarray(sol.x)[: 2 * n]
+    x = r + np.asarray(sol.x)[: 2 * n]
     return np.clip(x, r - box, r + box).reshape(2, n).T
