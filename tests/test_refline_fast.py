@@ -81,6 +81,7 @@ def test_projection_is_the_reference(seed):
     u = rng.uniform(-5.0, line.length + 5.0, (n, 3))
     for got, want in zip(line._curve.all(u), _reference_all(line._curve, u), strict=True):
         np.testing.assert_array_equal(got, want)
+    np.testing.assert_array_equal(line._curve.derivative(u), _reference_all(line._curve, u)[1])
     lo, hi = s_true - rng.uniform(0, 20, n), s_true + rng.uniform(-5, 20, n)  # hi < lo too
     for got, want in zip(line.to_frenet_window(x, y, lo, hi),
                          _reference_window(line, x, y, lo, hi), strict=True):  # fmt: skip
@@ -121,3 +122,41 @@ def test_few_points_plain_float_path_is_the_reference(seed):
         want = _reference_window(line, x[0], y[0], lo[0], hi)
         for g, w in zip(got, want, strict=True):
             _close(g, w)
+
+
+def _laps(n_laps: int = 6, radius: float = 60.0, gap: float = 0.2) -> R.ReferenceLine:
+    """A ring driven ``n_laps`` times, each lap ``gap`` outside the last: the rows of
+    the other laps are nearer to a point off its own lap than any row of its own."""
+    a = np.linspace(0.0, 2.0 * np.pi * n_laps, 300 * n_laps)
+    r = radius + gap * a / (2.0 * np.pi)
+    return R.ReferenceLine(np.column_stack([r * np.cos(a), r * np.sin(a)]))
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_wide_windows_of_many_points_find_the_reference_rows(seed, monkeypatch):
+    """Windows of hundreds of rows for hundreds of points (a route's lane shapes) take
+    the KD-tree's nearest rows, the row scan where those are all outside the window:
+    the same projection as scanning every row of every window."""
+    rng = np.random.default_rng(200 + seed)
+    laps = seed % 2 == 0
+    line = _laps() if laps else _random_line(rng)
+    n = int(rng.integers(R._WIDE_WINDOW + 1, 400))
+    s_true = rng.uniform(0.0, line.length, n)
+    x, y = line.to_cartesian(s_true, rng.uniform(-1, 1, n) if laps else rng.uniform(-3, 3, n))
+    # a lap's window: its own lap only (the other laps' rows there lie elsewhere)
+    half = 0.45 * line.length / 6 if laps else float(rng.uniform(R._WIDE_WINDOW, line.length))
+    lo, hi = s_true - half, s_true + half
+    assert np.max(np.ceil(hi) - np.floor(lo)) > R._WIDE_WINDOW
+    scanned = []
+    scan = R.ReferenceLine._nearest_rows_scanned
+    monkeypatch.setattr(
+        R.ReferenceLine,
+        "_nearest_rows_scanned",
+        lambda self, px, *a: scanned.append(len(px)) or scan(self, px, *a),
+    )
+    got = line.to_frenet_window(x, y, lo, hi)
+    for g, want in zip(got, _reference_window(line, x, y, lo, hi), strict=True):
+        _close(g, want)
+    if laps:  # each point on its own lap, though other laps' rows are nearer to many
+        np.testing.assert_allclose(got[0], s_true, atol=1e-6)
+        assert 0 < sum(scanned) < n

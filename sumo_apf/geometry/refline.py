@@ -23,6 +23,8 @@ _MIN_POINT_SPACING = 0.05  # [m] closer waypoints are duplicates (SUMO joins lan
 _LONG_SEGMENT = 10.0  # [m] segments longer than this are straight road: densify them
 _MAX_KNOT_SPACING = 2.0  # [m] knot spacing on such segments, so the spline does not overshoot
 _TABLE_SPACING = 1.0  # [m] spacing of the lookup table that seeds the projection
+# [rows] windows wider than this, for as many points, ask the KD-tree for _TREE_ROWS first
+_WIDE_WINDOW, _TREE_ROWS = 64, 8
 _NEWTON_ITERATIONS = 8  # at most; from a seed within half a table step 3 usually suffice
 _NEWTON_TOLERANCE = 1e-9  # [m] stop when every Newton step is smaller
 _REPARAM_ITERATIONS = 3  # chord -> arc-length parameter; 3 passes give |c'| = 1 to ~1e-9
@@ -36,6 +38,9 @@ def _clamp(x: float, lo: float, hi: float) -> float:
 
 
 def _dedupe(points: np.ndarray) -> np.ndarray:
+    """The points, each closer than _MIN_POINT_SPACING to the last one kept dropped."""
+    if np.hypot(*np.diff(points, axis=0).T).min(initial=np.inf) >= _MIN_POINT_SPACING:
+        return points  # the usual case (a resampled chain): the loop would keep them all
     keep = [0]
     for i in range(1, len(points)):
         if np.hypot(*(points[i] - points[keep[-1]])) >= _MIN_POINT_SPACING:
@@ -52,7 +57,9 @@ def _densify(points: np.ndarray) -> np.ndarray:
     """
     seg = np.hypot(*np.diff(points, axis=0).T)
     n = np.where(seg > _LONG_SEGMENT, np.ceil(seg / _MAX_KNOT_SPACING).astype(int), 1)
-    frac = np.concatenate([np.arange(k) / k for k in n])
+    # each segment's 0, 1/k, ..., (k - 1)/k, as the integers i / k
+    i = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
+    frac = i / np.repeat(n, n)
     start = np.repeat(points[:-1], n, axis=0)
     step = np.repeat(np.diff(points, axis=0), n, axis=0)
     return np.vstack([start + frac[:, None] * step, points[-1:]])
@@ -77,6 +84,7 @@ class _PiecewiseCubic:
         self._interior = self.breaks[1:-1]
         c3, c2, c1, c0 = self.c
         self._table = np.stack([c3, c2, c1, c0, 3.0 * c3, 2.0 * c2, 6.0 * c3], axis=1)
+        self._d_table = np.ascontiguousarray(self._table[:, [4, 5, 2]])  # ``derivative``'s
         # the same as complex numbers x + iy, one row per factor: the projection's Newton
         # loop on points as complex numbers takes half the numpy calls of x and y apart
         z = self._table[..., 0] + 1j * self._table[..., 1]
@@ -113,6 +121,14 @@ class _PiecewiseCubic:
         if nu == 1:
             return (3.0 * c3 * t + 2.0 * c2) * t + c1
         return 6.0 * c3 * t + 2.0 * c2
+
+    def derivative(self, u: np.ndarray) -> np.ndarray:
+        """``__call__(u, 1)``, the same floats, from one gather of the three factors it
+        needs (np.take along the pieces: ~5x a fancy index on a long road's lengths)."""
+        i = np.searchsorted(self._interior, u, side="right")
+        t = (np.asarray(u) - np.take(self.breaks, i))[..., None]
+        g = np.take(self._d_table, i, axis=0)
+        return (g[..., 0, :] * t + g[..., 1, :]) * t + g[..., 2, :]
 
     def position_tangent(self, u) -> tuple[np.ndarray, np.ndarray]:
         """Position and first derivative at u: ``all``'s one search and gather, without
@@ -172,7 +188,7 @@ def _segment_lengths(curve, knots: np.ndarray) -> np.ndarray:
     """Arc length of the curve over each knot interval by Gauss-Legendre quadrature."""
     a, b = knots[:-1, None], knots[1:, None]
     u = 0.5 * (b - a) * _GAUSS_NODES[None, :] + 0.5 * (b + a)
-    speed = np.hypot(*np.moveaxis(curve(u, 1), -1, 0))
+    speed = np.hypot(*np.moveaxis(curve.derivative(u), -1, 0))
     return 0.5 * (b - a)[:, 0] * (speed @ _GAUSS_WEIGHTS)
 
 
@@ -275,10 +291,7 @@ class ReferenceLine:
         lo, hi = np.minimum(np.maximum(lo, 0.0), top), np.minimum(np.maximum(hi, 0.0), top)
         i0 = np.floor(lo / _TABLE_SPACING).astype(int)
         i1 = np.maximum(np.ceil(hi / _TABLE_SPACING).astype(int), i0)
-        width = int((i1 - i0).max(initial=0)) + 1
-        idx = np.minimum(np.minimum(i0[:, None] + np.arange(width), i1[:, None]), self._last_row)
-        dist = (self._table_x[idx] - px[:, None]) ** 2 + (self._table_y[idx] - py[:, None]) ** 2
-        k = idx[np.arange(len(idx)), dist.argmin(-1)]
+        k = self._nearest_rows(px, py, i0, i1)
         if len(k) <= PLAIN_FLOAT_MAX:
             s, d = self._newton_plain(px.tolist(), py.tolist(), k.tolist(), lo.tolist(),
                                       hi.tolist())  # fmt: skip
@@ -286,6 +299,33 @@ class ReferenceLine:
             p = px + 1j * py
             s, d = self._newton(p, self._seeded(k, p, lo, hi), lo, hi)
         return s.reshape(shape), d.reshape(shape)
+
+    def _nearest_rows(self, px, py, i0: np.ndarray, i1: np.ndarray) -> np.ndarray:
+        """Each point's nearest table row among rows i0..i1 (the first of equals).
+
+        Every row of every window, as arrays: a route's lane shapes have windows of
+        whole edges, thousands of rows for each of thousands of points. Those points ask
+        the KD-tree for their nearest rows first; the nearest inside the window is the
+        answer where it is nearer than the farthest asked for (so no row left out is
+        nearer); the rest are searched row by row."""
+        width = int((i1 - i0).max(initial=0)) + 1
+        if width > _WIDE_WINDOW and len(px) > _WIDE_WINDOW:
+            dist, near = self._tree.query(np.column_stack([px, py]), k=_TREE_ROWS)
+            within = np.where((near >= i0[:, None]) & (near <= i1[:, None]), dist, np.inf)
+            pick = within.argmin(axis=1)
+            rows = np.arange(len(near))
+            k = near[rows, pick]
+            rest = ~(within[rows, pick] < dist[:, -1])  # (inf: the tree held fewer rows)
+            if rest.any():
+                k[rest] = self._nearest_rows_scanned(px[rest], py[rest], i0[rest], i1[rest])
+            return k
+        return self._nearest_rows_scanned(px, py, i0, i1)
+
+    def _nearest_rows_scanned(self, px, py, i0: np.ndarray, i1: np.ndarray) -> np.ndarray:
+        width = int((i1 - i0).max(initial=0)) + 1
+        idx = np.minimum(np.minimum(i0[:, None] + np.arange(width), i1[:, None]), self._last_row)
+        dist = (self._table_x[idx] - px[:, None]) ** 2 + (self._table_y[idx] - py[:, None]) ** 2
+        return idx[np.arange(len(idx)), dist.argmin(-1)]
 
     def _newton_plain(self, px: list, py: list, k: list, lo: list, hi: list):
         """``_newton`` of a few points seeded at table rows k, in plain floats: the same

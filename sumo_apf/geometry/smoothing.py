@@ -6,7 +6,7 @@ spline through them has curvature spikes the tracker cannot follow. Here every p
 moved within a box of ``bound`` around its raw position so that the sum of squared third
 differences is least: the curvature varies as smoothly as the box allows, constant
 curvature (a circular road) costs nothing and is kept, and a corner is rounded off by
-at most ``bound``. One sparse QP per axis pair, solved once per route.
+at most ``bound``. One banded QP per axis, solved once per route.
 """
 
 from __future__ import annotations
@@ -96,12 +96,12 @@ def smooth_polyline(
 
 
 def _box_moves(H: sp.csc_matrix, g: np.ndarray, bound: np.ndarray) -> np.ndarray:
-    """One axis's moves m = p - raw within +-``bound``: the least 1/2 m'Hm + g'm (g = H raw
-    less the deviation term's). In the moves, not the coordinates: with coordinates of
-    ~1e3 m in the objective, clarabel's relative tolerances left corners up to 3.6 cm
-    (an objective 0.5 % over) off the optimum. By the banded dual active set (the box
-    binds at a few corners: 2-6 banded solves, ~10x faster than clarabel on the same
-    QP), clarabel where it does not finish."""
+    """One axis's moves m = p - raw within +-``bound``: the least 1/2 m'Hm + g'm, where
+    g = D3'D3 raw is the objective's gradient at the raw points. In the moves, not the
+    coordinates: with coordinates of ~1e3 m in it, clarabel's relative tolerances on
+    the objective left corners up to 3.6 cm (an objective 0.5 % over) off the optimum.
+    By the banded dual active set (the box binds at a few corners: 2-6 banded solves,
+    ~10x faster than clarabel), clarabel where that does not finish."""
     n = g.size
     bands = np.zeros((4, n))
     for k in range(4):
@@ -110,8 +110,8 @@ def _box_moves(H: sp.csc_matrix, g: np.ndarray, bound: np.ndarray) -> np.ndarray
                           max_iter=_MAX_BAND_SOLVES)  # fmt: skip
     if not res.ok:
         eye = sp.eye(n, format="csc")
-        res = PersistentQp(H, sp.vstack([eye, -eye], format="csc")).solve(
-            g, np.concatenate([bound, bound]))
+        box_rows = sp.vstack([eye, -eye], format="csc")
+        res = PersistentQp(H, box_rows).solve(g, np.concatenate([bound, bound]))
     if not res.ok:
         raise GeometryError(f"road smoothing failed ({res.status})")
     return np.clip(res.x, -bound, bound)
@@ -216,7 +216,7 @@ def _curvature_bounded(P, A, r, box, idx, n, limit, ref) -> np.ndarray | None:
         sp.triu(P_all, format="csc"), q + P_all @ x0, A_all, b - A_all @ x0,
         [clarabel.NonnegativeConeT(linear_A.shape[0])] + [clarabel.SecondOrderConeT(3)] * m,
         settings,
-    )
+    )  # fmt: skip
     sol = solver.solve()
     if str(sol.status) not in ("Solved", "AlmostSolved"):
         return None
