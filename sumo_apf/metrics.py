@@ -132,7 +132,7 @@ import numpy as np
 import pandas as pd
 
 from sumo_apf.config import MetricsParams, VehicleParams
-from sumo_apf.geometry.footprint import corners, overlaps
+from sumo_apf.geometry.footprint import corners, separating_axes, spans
 
 _TIME_TOL = 1e-6  # [s] ticks and observations closer than this are the same instant
 _MAX_GAP_STEPS = 1.5  # [-] observations further apart (in SUMO steps) are not interpolated
@@ -293,14 +293,8 @@ def time_to_overlap(a: np.ndarray, b: np.ndarray, velocity: np.ndarray, horizon=
     moves at ``velocity`` (…, 2) relative to ``a``; 0 if they overlap now, inf if never or
     later than ``horizon``. Exact: one overlap interval per separating axis, intersected."""
     a, b = np.asarray(a, float), np.asarray(b, float)
-    edges = np.stack(
-        [a[..., 1, :] - a[..., 0, :], a[..., 2, :] - a[..., 1, :],
-         b[..., 1, :] - b[..., 0, :], b[..., 2, :] - b[..., 1, :]], axis=-2,
-    )  # fmt: skip
-    axes = np.stack([-edges[..., 1], edges[..., 0]], axis=-1)  # (…, 4, 2) edge normals
-    pa = axes @ np.swapaxes(a, -1, -2)  # (…, 4 axes, 4 corners) projections
-    pb = axes @ np.swapaxes(b, -1, -2)
-    a_lo, a_hi, b_lo, b_hi = pa.min(-1), pa.max(-1), pb.min(-1), pb.max(-1)
+    axes = separating_axes(a, b)
+    (a_lo, a_hi), (b_lo, b_hi) = spans(axes, a), spans(axes, b)
     rate = np.einsum("...kc,...c->...k", axes, np.asarray(velocity, float))
     still = rate == 0
     safe = np.where(still, 1.0, rate)
@@ -465,7 +459,7 @@ def compute(
     ttc_2d = np.full(n, np.inf)
     np.minimum.at(ttc_2d, nb.tick, ttc_pair)
     nearest_2d = nearest_per_tick(nb.tick, np.isfinite(ttc_pair), ttc_pair, n)
-    hit = overlaps(ego_box, other_box) if len(nb) else np.zeros(0, dtype=bool)
+    hit = ttc_pair == 0.0  # overlapping now (``overlaps``, from the same projections)
     # vehicles on other roads (crossing, merging: lane -1) the ego came close to colliding with
     other_road = (nb.lane < 0) & (ttc_pair < params.conflict_ttc)
     conflicts = sorted({str(nb.ids[v]) for v in nb.vid[other_road]})

@@ -347,9 +347,11 @@ _vel = st.tuples(st.floats(-20, 20), st.floats(-20, 20))
 @settings(max_examples=200, deadline=None)
 @given(_rect, _rect, _vel)
 def test_2d_ttc_matches_brute_force_sampling(ra, rb, v):
-    """No sampled instant before the analytic TTC overlaps; at the TTC the boxes touch."""
+    """No sampled instant before the analytic TTC overlaps; at the TTC the boxes touch;
+    a TTC of 0 is an overlap now (the contacts ``compute`` counts)."""
     a, b, v = box(*ra), box(*rb), np.array(v)
     ttc = metrics.time_to_overlap(a, b, v, horizon=5.0)
+    assert (ttc == 0.0) == overlaps(a, b)
     times = np.linspace(0.0, 5.0, 2001)
     hit = overlaps(a, b[None] + times[:, None, None] * v)
     if np.isinf(ttc):
