@@ -68,10 +68,11 @@ class RoadSpeed:
         curve = np.minimum(curve, steer / np.maximum(rate, 1e-9))
         limit = layout.speed_limit(s[:, None], lanes[None, :]) * params.speed_limit_factor
         v2 = np.minimum(curve, limit) ** 2
-        # backward pass: v^2(s) <= v^2(s + ds) + 2 a ds
-        step = 2.0 * params.anticipation_decel * np.diff(s)
-        for j in range(len(s) - 2, -1, -1):
-            np.minimum(v2[j], v2[j + 1] + step[j], out=v2[j])
+        # backward pass: v^2(s) <= v^2(s + ds) + 2 a ds, i.e. v^2(s_j) is the least of
+        # v^2(s_k) + C_k - C_j over k >= j, C the running sum of 2 a ds: a reversed
+        # running minimum (one array pass instead of a loop over the route's metres)
+        climb = np.concatenate([[0.0], np.cumsum(2.0 * params.anticipation_decel * np.diff(s))])
+        v2 = np.minimum.accumulate((v2 + climb[:, None])[::-1], axis=0)[::-1] - climb[:, None]
         self._s = s
         self._v = np.sqrt(v2)  # (n_s, n_lanes)
 
