@@ -160,3 +160,30 @@ def test_wide_windows_of_many_points_find_the_reference_rows(seed, monkeypatch):
     if laps:  # each point on its own lap, though other laps' rows are nearer to many
         np.testing.assert_allclose(got[0], s_true, atol=1e-6)
         assert 0 < sum(scanned) < n
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 5, 9, 200])
+def test_the_interpolating_spline_is_scipys_cubic_spline(n):
+    """Not-a-knot ends, every coefficient the same float as scipy's ``CubicSpline``
+    (which the package no longer imports: see the next test)."""
+    from scipy.interpolate import CubicSpline
+
+    rng = np.random.default_rng(n)
+    x = np.cumsum(rng.uniform(0.05, 4.0, n))
+    y = rng.normal(0.0, 30.0, (n, 2)) + [512_345.0, 5_804_321.0]
+    c, breaks = R._not_a_knot(x, y)
+    want = CubicSpline(x, y, axis=0)
+    np.testing.assert_array_equal(c, want.c)
+    np.testing.assert_array_equal(breaks, want.x)
+
+
+def test_a_route_line_does_not_import_scipy_interpolate():
+    """Its import (scipy.optimize, scipy.special with it) was ~0.2 s of every start."""
+    import subprocess
+    import sys
+
+    code = ("import sys, numpy as np; from sumo_apf.geometry.refline import ReferenceLine; "
+            "a = np.linspace(0, 3, 400); ReferenceLine(np.column_stack([50 * np.cos(a), "
+            "50 * np.sin(a)])); print('scipy.interpolate' in sys.modules)")  # fmt: skip
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"

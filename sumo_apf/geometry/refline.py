@@ -13,7 +13,7 @@ import math
 from bisect import bisect_right
 
 import numpy as np
-from scipy.interpolate import CubicSpline, PPoly, make_splprep
+from scipy.linalg import solve, solve_banded
 from scipy.spatial import cKDTree
 
 from sumo_apf.errors import GeometryError
@@ -71,9 +71,9 @@ class _PiecewiseCubic:
     Faster than scipy's spline objects for the many small queries of a simulation tick.
     """
 
-    def __init__(self, poly: PPoly) -> None:
-        self.breaks = poly.x
-        self.c = poly.c  # (4, pieces, 2), highest power first
+    def __init__(self, c: np.ndarray, breaks: np.ndarray) -> None:
+        self.breaks = breaks
+        self.c = c  # (4, pieces, 2), highest power first
         # Plain-float copies for the scalar fast path (one point: no numpy overhead).
         self._breaks_list = self.breaks.tolist()
         self._n_pieces = self.c.shape[1]
@@ -176,12 +176,48 @@ _MIN_SMOOTHING_POINTS = 5  # FITPACK's cubic smoothing needs more points than co
 def _fit(u: np.ndarray, pts: np.ndarray, noise: float) -> _PiecewiseCubic:
     """Interpolating spline through the points, or smoothing within ``noise``."""
     if noise <= 0.0 or len(u) < _MIN_SMOOTHING_POINTS:  # too few points to smooth
-        return _PiecewiseCubic(CubicSpline(u, pts, axis=0))
+        return _PiecewiseCubic(*_not_a_knot(u, pts))
+    # scipy.interpolate only here: its import (with scipy.optimize and scipy.special) is
+    # ~0.2 s of a process start, and routes come smoothed already (noise 0)
+    from scipy.interpolate import PPoly, make_splprep
+
     # FITPACK keeps sum of squared residuals <= s; 2 n sigma^2 removes the rounding noise
     # (curvature within ~1 %) while every point stays within a few sigma of its input.
     spl, _ = make_splprep(pts.T, u=u, s=2.0 * len(u) * noise**2)
     polys = [PPoly.from_spline((spl.t, spl.c[:, j], spl.k)) for j in range(2)]
-    return _PiecewiseCubic(PPoly(np.stack([p.c for p in polys], axis=-1), polys[0].x))
+    return _PiecewiseCubic(np.stack([p.c for p in polys], axis=-1), polys[0].x)
+
+
+def _not_a_knot(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(c (4, pieces, 2), breaks): the cubic spline through points ``y`` (n, 2) at
+    increasing ``x`` with not-a-knot ends, by scipy's ``CubicSpline`` arithmetic (the same
+    floats: the slopes from one tridiagonal solve, n = 3 a parabola)."""
+    n = len(x)
+    dx = np.diff(x)
+    dxr = dx[:, None]
+    slope = np.diff(y, axis=0) / dxr
+    if n == 2:
+        s = np.vstack([slope, slope])
+    elif n == 3:  # both ends' conditions are one: the parabola through the points
+        A = np.array([[1.0, 1.0, 0.0], [dx[1], 2 * (dx[0] + dx[1]), dx[0]], [0.0, 1.0, 1.0]])
+        b = np.stack([2 * slope[0], 3 * (dxr[0] * slope[1] + dxr[1] * slope[0]), 2 * slope[1]])
+        s = solve(A, b, overwrite_a=True, overwrite_b=True, check_finite=False)
+    else:
+        A = np.zeros((3, n))  # banded: upper, main and lower diagonals
+        b = np.empty((n, 2))
+        A[1, 1:-1] = 2 * (dx[:-1] + dx[1:])
+        A[0, 2:] = dx[:-1]
+        A[-1, :-2] = dx[1:]
+        b[1:-1] = 3 * (dxr[1:] * slope[:-1] + dxr[:-1] * slope[1:])
+        A[1, 0] = dx[1]
+        A[0, 1] = d = x[2] - x[0]
+        b[0] = ((dxr[0] + 2 * d) * dxr[1] * slope[0] + dxr[0] ** 2 * slope[1]) / d
+        A[1, -1] = dx[-2]
+        A[-1, -2] = d = x[-1] - x[-3]
+        b[-1] = (dxr[-1] ** 2 * slope[-2] + (2 * d + dxr[-1]) * dxr[-2] * slope[-1]) / d
+        s = solve_banded((1, 1), A, b, overwrite_ab=True, overwrite_b=True, check_finite=False)
+    t = (s[:-1] + s[1:] - 2 * slope) / dxr
+    return np.stack([t / dxr, (slope - s[:-1]) / dxr - t, s[:-1], y[:-1]]), x
 
 
 def _segment_lengths(curve, knots: np.ndarray) -> np.ndarray:
