@@ -4,6 +4,7 @@
     python tools/bench.py --planners apf --no-floor   # the APF planner alone
     python tools/bench.py --scenarios s1 s3 --repeats 5
     python tools/bench.py --no-dense --source /tmp/base   # another checkout (before/after)
+    python tools/bench.py --baseline /tmp/base            # paired with another checkout
     python tools/bench.py --no-dense --scenarios s1 --scaling   # + 10 / 50 / 200 vehicles
     python tools/bench.py --scenarios --no-dense --qp-floor    # QP solvers alone, recorded QPs
     python tools/bench.py --scenarios s4 --roads      # + the real networks (their own egos)
@@ -25,6 +26,11 @@ medians over the repeats:
 * latencies [ms] from trajectory.parquet: planner p50 / p99 at the planning ticks
   (``planner_time``; its path / speed parts from ``path_time``, ``speed_time``),
   controller and MPC solve p50 / p99 over all controller ticks.
+
+``--baseline DIR`` runs another checkout in turn with the measured one, repeat by
+repeat (which goes first alternates): a shared host's load swings by a third between
+minutes, so figures measured minutes apart do not compare; paired runs do. It prints
+each configuration's RTFs before and after and the median of the pairs' ratios.
 
 ``--roads`` adds real networks (``ROADS``: an on-ramp merge and SUMO's shipped ramp,
 each with its own ego); ``--network CFG[:EGO]`` any other. ``--perception N ...`` times
@@ -135,17 +141,32 @@ def run_once(
     return row
 
 
-def bench(configs, repeats: int, source: Path | None, planners: tuple[str, ...]) -> dict:
-    results = {}
+def bench(configs, repeats: int, source: Path | None, planners: tuple[str, ...],
+          baseline: Path | None = None) -> tuple[dict, dict]:  # fmt: skip
+    """(medians of ``source``'s runs, of ``baseline``'s) per "config/planner"; with a
+    baseline each repeat runs both, one after the other (in turn first), so the two see
+    the same load of a shared host, and the baseline's entries hold the median of the
+    pairs' ratios too (``ratio_<figure>``: source / baseline)."""
+    results, base_results = {}, {}
     for name, config, end, *ego in configs:
         for planner in planners:
-            rows = []
+            rows, base_rows = [], []
             for i in range(repeats):
-                rows.append(run_once(config, end, planner, source, *ego))
-                print(f"  {name:8s} {planner:8s} run {i + 1}/{repeats}: "
-                      f"RTF {rows[-1]['rtf']:.1f}", file=sys.stderr, flush=True)  # fmt: skip
-            results[f"{name}/{planner}"] = pd.DataFrame(rows).median().to_dict()
-    return results
+                order = [(source, rows), (baseline, base_rows)] if baseline is not None else [
+                    (source, rows)]  # fmt: skip
+                for src, into in order[:: 1 if i % 2 == 0 else -1]:
+                    into.append(run_once(config, end, planner, src, *ego))
+                    tag = "" if into is rows else " (baseline)"
+                    print(f"  {name:8s} {planner:8s} run {i + 1}/{repeats}{tag}: "
+                          f"RTF {into[-1]['rtf']:.1f}", file=sys.stderr, flush=True)  # fmt: skip
+            key = f"{name}/{planner}"
+            results[key] = pd.DataFrame(rows).median().to_dict()
+            if base_rows:
+                new, old = pd.DataFrame(rows), pd.DataFrame(base_rows)
+                base_results[key] = old.median().to_dict()
+                for fig in RTF_FIGURES:
+                    base_results[key][f"ratio_{fig}"] = float((new[fig] / old[fig]).median())
+    return results, base_results
 
 
 def scaling(counts=(10, 50, 200), cycles: int = 200) -> dict[int, dict]:
@@ -316,6 +337,21 @@ def qp_floor(repeats: int = 5) -> dict[str, dict]:
     return out
 
 
+RTF_FIGURES = ("rtf_process", "rtf", "rtf_loop")
+
+
+def print_comparison(results: dict[str, dict], base: dict[str, dict], baseline: Path) -> None:
+    """Each configuration's real-time factors, baseline -> source, and the median of the
+    paired runs' ratios."""
+    print(f"against {baseline} (paired runs): RTF baseline -> this, median ratio of pairs")
+    names = ("with process start", "whole run", "tick loop")
+    print(f"{'':22s}" + "".join(n.rjust(24) for n in names))
+    for key, old in base.items():
+        cells = [f"{old[f]:.1f} -> {results[key][f]:.1f} (x{old[f'ratio_{f}']:.2f})"
+                 for f in RTF_FIGURES]  # fmt: skip
+        print(f"  {key:20s}" + "".join(c.rjust(24) for c in cells))
+
+
 def print_table(results: dict[str, dict]) -> None:
     cols = list(results)
     width = max(12, *(len(c) + 1 for c in cols))
@@ -357,6 +393,9 @@ def main(argv=None) -> int:
     ap.add_argument("--no-floor", action="store_true", help="skip the --planner sumo runs")
     ap.add_argument("--source", type=Path, default=None,
                     help="benchmark the sumo_apf package of another checkout")  # fmt: skip
+    ap.add_argument("--baseline", type=Path, default=None,
+                    help="another checkout run in turn with the source, repeat by repeat "
+                    "(the same host load for both): RTFs and their paired ratios")  # fmt: skip
     ap.add_argument("--scaling", action="store_true",
                     help="also time perception + one planning cycle with 10 / 50 / 200 "
                     "synthetic vehicles (in process)")  # fmt: skip
@@ -407,9 +446,15 @@ def main(argv=None) -> int:
     sys.path.insert(0, str(src))  # the in-process modes measure that checkout too
     print(f"source: {src}; medians over {args.repeats} repeats")
     planners = (*args.planners, *(() if args.no_floor else ("sumo",)))
-    results = bench(configs, args.repeats, args.source, planners)
+    baseline = args.baseline.resolve() if args.baseline else None
+    if baseline is not None and not (baseline / "sumo_apf").is_dir():
+        print(f"bench: --baseline {baseline}: no sumo_apf package there", file=sys.stderr)
+        return 2
+    results, base_results = bench(configs, args.repeats, args.source, planners, baseline)
     if results:
         print_table(results)
+    if base_results:
+        print_comparison(results, base_results, baseline)
     if args.scaling:
         print("perceived vehicles -> perception (Frenet + lane) [ms], one planning cycle [ms]")
         for n, row in scaling().items():
@@ -440,7 +485,8 @@ def main(argv=None) -> int:
 
         fleet(["--end", str(args.fleet)])
     if args.json:
-        args.json.write_text(json.dumps({"machine": machine(), "results": results}, indent=2))
+        args.json.write_text(json.dumps({"machine": machine(), "results": results,
+                                         "baseline": base_results}, indent=2))  # fmt: skip
     return 0
 
 
