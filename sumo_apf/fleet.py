@@ -149,6 +149,9 @@ class Fleet:
         self.sumo_collisions = CollisionTracker(key=None)
         self.teleports: list[dict] = []
         self.sumo_step_time = 0.0  # [s] wall clock in simulationStep, when the loop times it
+        # [s] wall clock of the take-overs (route geometry, planner) and the releases (the
+        # logs' metrics, their parquet rows): a run's start-up and wind-down
+        self.take_over_time = self.release_time = 0.0
         self.out_dir = Path(out_dir) if out_dir is not None else None
         self._logs: tuple[ParquetAppender, ParquetAppender] | None = None
         if self.out_dir is not None:
@@ -200,6 +203,7 @@ class Fleet:
 
     def _take_over(self, vid: str, t: float) -> None:
         seed = self.setup.seed if self.select.named else _vehicle_seed(self.setup.seed, vid)
+        began = time.perf_counter()
         try:
             vehicle = ControlledVehicle(self.api, vid, self.setup, seed, self.step_length)
         except (InputError, SimulationError) as exc:
@@ -207,9 +211,16 @@ class Fleet:
                 raise
             self.declined.append({"t": t, "id": vid, "reason": str(exc)})
             return
+        finally:
+            self.take_over_time += time.perf_counter() - began
         self.active[vid] = Controlled(vid, vehicle, t)
 
     def _release(self, c: Controlled, t: float, why: str, present: bool) -> None:
+        began = time.perf_counter()
+        self._release_now(c, t, why, present)
+        self.release_time += time.perf_counter() - began
+
+    def _release_now(self, c: Controlled, t: float, why: str, present: bool) -> None:
         c.vehicle.release(why, present)
         c.released_s, c.released_why = t, why
         c.result, c.vehicle = c.vehicle.finish(), None  # its planner and plant go

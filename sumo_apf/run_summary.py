@@ -47,7 +47,8 @@ def _timing(stages: dict, ego_stage: dict, ticks: int, rows: int, solve: float) 
     ``ego`` is the vehicles' whole advance (planner + controller + plant + their logging
     and Frenet projection); ``sumo_io`` the TraCI calls around the step (moveToXY,
     speeds); ``perception`` the neighbour read + Frenet; ``mpc_solve`` the MPC's update +
-    solve, within ``controller``.
+    solve, within ``controller``. Outside the loop: ``take_over`` (route geometry and
+    planner of each vehicle taken over) and ``release`` (its logs' metrics and files).
     """
     out = {k: v for k, v in stages.items() if k != "perceived"}
     out.update(ego_stage)
@@ -63,7 +64,9 @@ def _timing(stages: dict, ego_stage: dict, ticks: int, rows: int, solve: float) 
 def _fleet_timing(fleet) -> dict:
     """The stage sums over every controlled vehicle (``sumo_ticks``: the SUMO steps the
     vehicles were driven, summed over vehicles)."""
-    stages: dict[str, float] = {"sumo_step": fleet.sumo_step_time, "perceived": 0.0}
+    stages: dict[str, float] = {"sumo_step": fleet.sumo_step_time, "perceived": 0.0,
+                                "take_over": fleet.take_over_time,
+                                "release": fleet.release_time}  # fmt: skip
     ego_stage: dict[str, float] = {}
     for r in fleet.results:
         for k, x in r.stage.items():

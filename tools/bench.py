@@ -23,6 +23,8 @@ medians over the repeats:
   ``timing``: SUMO step, SUMO I/O (moveToXY, speeds, presence, collisions),
   perception (neighbour read + Frenet), ego Frenet projection, planner, controller
   (of which MPC QP update + solve), plant, logging, contact check;
+* per run [ms], outside the loop: the take-over (route geometry and planner build) and
+  the release (the logs' metrics and parquet rows) of the vehicle;
 * latencies [ms] from trajectory.parquet: planner p50 / p99 at the planning ticks
   (``planner_time``; its path / speed parts from ``path_time``, ``speed_time``),
   controller and MPC solve p50 / p99 over all controller ticks.
@@ -125,6 +127,8 @@ def run_once(
     for key, _ in STAGES:
         row[key] = 1e3 * timing[key] / ticks if key in timing else float("nan")
     row["perceived"] = timing.get("mean_perceived", float("nan"))
+    for key in ("take_over", "release"):  # once a vehicle, outside the loop
+        row[f"{key}_ms"] = 1e3 * timing[key] if key in timing else float("nan")
 
     def pct(values, q):
         v = np.asarray(values, dtype=float)
@@ -373,6 +377,9 @@ def print_table(results: dict[str, dict]) -> None:
     print("per SUMO step [ms]")
     for key, label in STAGES:
         line(f"  {label}", key)
+    print("per run [ms]")
+    line("  take-over (route, planner)", "take_over_ms", "{:.1f}")
+    line("  release (metrics, files)", "release_ms", "{:.1f}")
     print("latency [ms]")
     for key, label in (("plan", "planner"), ("path", " path (GDM)"), ("speed", " speed QPs"),
                        ("ctrl", "controller"), ("mpc", " MPC QP")):  # fmt: skip
