@@ -13,6 +13,7 @@ stderr for ``run`` and ``batch``, on a terminal only, none with ``--quiet``.
 from __future__ import annotations
 
 import argparse
+import gc
 import math
 import os
 import shutil
@@ -228,6 +229,11 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
     new_dirs = _new_dirs(out / "scenario")  # a scenario's files go there
     progress = RunProgress(Path(args.config).stem, quiet=args.quiet)
+    if _own_process:
+        # what is loaded by now (numpy, scipy, pandas, the network) lives until the
+        # process ends: the run's full collections need not visit it (one took ~60 ms
+        # of a paper scenario's run, two ~110 ms of the dense curve's)
+        gc.freeze()
     try:
         request = build_request(args, loaded=loaded)
         summary = run(request, progress)
@@ -493,5 +499,20 @@ def main(argv: list[str] | None = None) -> int:
         return 141  # 128 + SIGPIPE, as a shell reports a command a closed pipe stopped
 
 
+_own_process = False  # main() runs as the command, in a process of its own
+
+
+def console_main() -> int:
+    """The ``sumo-apf`` command: ``main`` in a process of its own. Its objects are
+    frozen before it exits: the interpreter's exit would collect them all, several
+    times over (~0.3 s of a paper scenario's ~1.8 s process); the run's files and SUMO
+    are closed by then. In-process callers of ``main`` (tests, scripts) keep theirs."""
+    global _own_process
+    _own_process = True
+    code = main()
+    gc.freeze()
+    return code
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(console_main())

@@ -310,6 +310,16 @@ def test_batch_progress_is_the_same_bar():
     assert quiet.getvalue() == ""
 
 
+def test_main_in_process_leaves_the_collector_alone(tmp_path, monkeypatch):
+    """Only the command (``console_main``, a process of its own) freezes its objects."""
+    import gc
+
+    monkeypatch.setattr(cosim, "run", lambda request, progress=None: _summary())
+    before = gc.get_freeze_count()
+    assert main(["run", str(STRAIGHT), "--out", str(tmp_path / "o"), "--quiet"]) == 0
+    assert gc.get_freeze_count() == before
+
+
 def test_run_gets_the_progress_display(tmp_path, monkeypatch):
     from sumo_apf.progress import RunProgress
 
