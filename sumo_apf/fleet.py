@@ -152,6 +152,7 @@ class Fleet:
         # [s] wall clock of the take-overs (route geometry, planner) and the releases (the
         # logs' metrics, their parquet rows): a run's start-up and wind-down
         self.take_over_time = self.release_time = 0.0
+        self.first_take_over_at: float | None = None  # [s] perf_counter, the first began
         self.out_dir = Path(out_dir) if out_dir is not None else None
         self._logs: tuple[ParquetAppender, ParquetAppender] | None = None
         if self.out_dir is not None:
@@ -213,6 +214,8 @@ class Fleet:
             return
         finally:
             self.take_over_time += time.perf_counter() - began
+        if self.first_take_over_at is None:
+            self.first_take_over_at = began
         self.active[vid] = Controlled(vid, vehicle, t)
 
     def _release(self, c: Controlled, t: float, why: str, present: bool) -> None:

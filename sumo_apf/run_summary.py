@@ -128,7 +128,8 @@ def fleet_summary(fleet, status: str, ended_by: str,
     """What the run was and how it ended, from the released vehicles' results. One
     controlled vehicle: its figures at the top level (the one-ego summary); several: per
     vehicle under ``vehicles`` and the run's totals at the top."""
-    wall = time.perf_counter() - fleet.wall_start
+    now = time.perf_counter()
+    wall = now - fleet.wall_start
     head = {
         "status": status,
         "ended_by": ended_by,
@@ -139,7 +140,10 @@ def fleet_summary(fleet, status: str, ended_by: str,
                      **source_revision()},  # fmt: skip
     }
     if _single(fleet):
-        out = _one_ego_summary(fleet, head, ended_by, wall)
+        # the ego's run, from its take-over: SUMO's steps before it departs are not its
+        # simulated time, so their wall time is not charged to its real-time factor
+        driven = now - (fleet.first_take_over_at or fleet.wall_start)
+        out = _one_ego_summary(fleet, head, ended_by, driven, wall - driven)
     else:
         out = _fleet_summary(fleet, head, wall)
     out["timing"] = _fleet_timing(fleet)
@@ -168,7 +172,7 @@ def _git(*args: str) -> str:
                           check=True, timeout=10).stdout.strip()  # fmt: skip
 
 
-def _one_ego_summary(fleet, head: dict, ended_by: str, wall: float) -> dict:
+def _one_ego_summary(fleet, head: dict, ended_by: str, wall: float, before: float) -> dict:
     r = fleet.results[0]
     return {
         **head, "ego_id": r.vid, **r.info,
@@ -179,6 +183,7 @@ def _one_ego_summary(fleet, head: dict, ended_by: str, wall: float) -> dict:
         "ego_teleported": any(e["id"] == r.vid for e in fleet.teleports),
         "planner": fleet.setup.planner,
         "wall_time_s": wall,
+        "wall_time_before_departure_s": before,
         "real_time_factor": r.duration / wall if wall > 0 else 0.0,
         "config": r.cfg.to_dict(),
     }  # fmt: skip

@@ -104,7 +104,7 @@ def test_traffic_reacts_to_ego(tmp_path):
 
 
 # Summary keys that are measurements of the machine, not results of the run.
-WALL_CLOCK_KEYS = ("wall_time_s", "real_time_factor", "timing")
+WALL_CLOCK_KEYS = ("wall_time_s", "wall_time_before_departure_s", "real_time_factor", "timing")
 
 
 def test_same_seed_gives_identical_outputs(tmp_path_factory):
