@@ -484,8 +484,9 @@ def run_batch(study: Study, out_root: Path, workers: int | None = None,
     for spec in study.runs:
         summary = _summary_if_complete(run_dir(out_root, spec.run_id))
         if summary is not None:
-            rows[spec.run_id] = _row(spec, "complete", "", float(summary.get("wall_time_s")
-                                     or float("nan")), summary)  # fmt: skip
+            wall = summary.get("wall_time_s") or float("nan")  # (+ SUMO's before departure)
+            wall += summary.get("wall_time_before_departure_s", 0.0)
+            rows[spec.run_id] = _row(spec, "complete", "", float(wall), summary)
             rows[spec.run_id]["rss_mb"] = float("nan")
         else:
             todo.append(spec)

@@ -292,6 +292,12 @@ def time_to_overlap(a: np.ndarray, b: np.ndarray, velocity: np.ndarray, horizon=
     """[s] first time >= 0 at which rectangles ``a`` and ``b`` (…, 4, 2) overlap when ``b``
     moves at ``velocity`` (…, 2) relative to ``a``; 0 if they overlap now, inf if never or
     later than ``horizon``. Exact: one overlap interval per separating axis, intersected."""
+    return overlap_times(a, b, velocity, horizon)[0]
+
+
+def overlap_times(a: np.ndarray, b: np.ndarray, velocity: np.ndarray, horizon=np.inf):
+    """(``time_to_overlap``, whether they overlap now: ``footprint.overlaps``, from the
+    same projections, whatever the velocity, a NaN one included)."""
     a, b = np.asarray(a, float), np.asarray(b, float)
     axes = separating_axes(a, b)
     (a_lo, a_hi), (b_lo, b_hi) = spans(axes, a), spans(axes, b)
@@ -305,7 +311,7 @@ def time_to_overlap(a: np.ndarray, b: np.ndarray, velocity: np.ndarray, horizon=
     leave = np.where(still, np.where(now, np.inf, -np.inf), np.maximum(t1, t2))
     t_in, t_out = enter.max(-1), leave.min(-1)
     ttc = np.where((t_in <= t_out) & (t_out >= 0), np.maximum(t_in, 0.0), np.inf)
-    return np.where(ttc <= horizon, ttc, np.inf)
+    return np.where(ttc <= horizon, ttc, np.inf), now.all(axis=-1)
 
 
 def tick_durations(t: np.ndarray) -> np.ndarray:
@@ -455,11 +461,10 @@ def compute(
     v_ego = ego_velocity(yaw, trajectory["vx"].to_numpy(float), trajectory["vy"].to_numpy(float))
     v_other = nb.speed[:, None] * np.stack([np.cos(nb.yaw), np.sin(nb.yaw)], axis=-1)
     v_rel = v_other - v_ego[nb.tick]
-    ttc_pair = time_to_overlap(ego_box, other_box, v_rel, params.ttc_2d_horizon)
+    ttc_pair, hit = overlap_times(ego_box, other_box, v_rel, params.ttc_2d_horizon)
     ttc_2d = np.full(n, np.inf)
     np.minimum.at(ttc_2d, nb.tick, ttc_pair)
     nearest_2d = nearest_per_tick(nb.tick, np.isfinite(ttc_pair), ttc_pair, n)
-    hit = ttc_pair == 0.0  # overlapping now (``overlaps``, from the same projections)
     # vehicles on other roads (crossing, merging: lane -1) the ego came close to colliding with
     other_road = (nb.lane < 0) & (ttc_pair < params.conflict_ttc)
     conflicts = sorted({str(nb.ids[v]) for v in nb.vid[other_road]})

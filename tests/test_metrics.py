@@ -329,6 +329,17 @@ def test_2d_ttc_parallel_and_head_on():
     assert metrics.time_to_overlap(ego, box(3.0, 1.0), np.array([0.0, 0.0])) == 0.0
 
 
+def test_touching_footprints_overlap_now_and_a_nan_velocity_keeps_the_contact():
+    """Edge to edge counts (as ``overlaps``); a velocity that is not a number makes the
+    time to overlap unknown (inf), not the overlap there is now."""
+    ego = box(0.0, 0.0)
+    touching = box(4.0, 0.0)  # front edge on rear edge (4 m long boxes)
+    ttc, now = metrics.overlap_times(ego, touching, np.array([0.0, 0.0]))
+    assert ttc == 0.0 and now and overlaps(ego, touching)
+    ttc, now = metrics.overlap_times(box(0.0, 0.0), box(2.0, 0.5), np.array([np.nan, 0.0]))
+    assert ttc == math.inf and now
+
+
 def test_2d_ttc_rotated_footprint():
     """A 2 m square at 45 deg moving along its diagonal at 5 m/s onto a parked 4 x 2 m box:
     its leading edge x + y = 2c + sqrt(2) meets the corner (-2, -1) when c = -(3 + sqrt 2)/2."""

@@ -103,3 +103,13 @@ def test_clarabel_takes_over_the_box_smoothing_with_the_same_answer(monkeypatch)
     banded = smooth_polyline(raw, BOUND)
     monkeypatch.setattr(smoothing, "_MAX_BAND_SOLVES", 1)
     assert np.max(np.abs(smooth_polyline(raw, BOUND) - banded)) < 1e-4  # its tolerance
+
+
+def test_a_bounded_bend_far_from_the_origin_is_the_same_bend():
+    """The curvature-bounded solve in the moves too: UTM-sized coordinates shift the
+    answer by no more than clarabel's tolerance."""
+    raw = right_turn(3.0)
+    at_origin = smooth_polyline(raw, BOUND, KAPPA, 1.5)
+    offset = np.array([512_345.0, 5_804_321.0])
+    far = smooth_polyline(raw + offset, BOUND, KAPPA, 1.5) - offset
+    assert np.max(np.abs(far - at_origin)) < 1e-4

@@ -17,8 +17,11 @@ floor), each run in its own ``python -m sumo_apf.cli run`` process. Printed figu
 medians over the repeats:
 
 * RTF: simulated s per wall s: of the whole process (interpreter start and imports
-  included), as summary.json's ``real_time_factor`` (the run: start-up and output files
-  included, the process start not) and over the tick loop alone (``loop``);
+  included), as summary.json's ``real_time_factor`` (the ego's run from its take-over:
+  route geometry, planner build and output files included, the process start and SUMO's
+  steps before the ego departs not), the same with those steps (``attached``: the
+  figure before the take-over began the clock, which ``--baseline`` compares), and over
+  the tick loop alone (``loop``);
 * per SUMO step (50 ms), the wall time [ms] of each stage from summary.json's
   ``timing``: SUMO step, SUMO I/O (moveToXY, speeds, presence, collisions),
   perception (neighbour read + Frenet), ego Frenet projection, planner, controller
@@ -119,8 +122,12 @@ def run_once(
     timing = summary.get("timing", {})
     ticks = max(int(timing.get("sumo_ticks", 0)), 1)
     sim = summary["simulated_duration_s"]
+    # the run's wall from SUMO's start, its steps before the ego departs included (as
+    # real_time_factor was before it began at the take-over): comparable across the two
+    before = summary.get("wall_time_before_departure_s", 0.0)
     row = {"rtf": summary["real_time_factor"], "sim_s": sim, "step_s": sim / ticks,
-           "rtf_process": sim / process_wall}  # fmt: skip
+           "rtf_process": sim / process_wall,
+           "rtf_attached": sim / (summary["wall_time_s"] + before)}  # fmt: skip
     loop = sum(timing.get(k, 0.0) for k in ("ego", "sumo_io", "sumo_step", "perception",
                                             "logging", "contacts"))  # fmt: skip
     row["rtf_loop"] = sim / loop if loop > 0 else float("nan")
@@ -341,14 +348,14 @@ def qp_floor(repeats: int = 5) -> dict[str, dict]:
     return out
 
 
-RTF_FIGURES = ("rtf_process", "rtf", "rtf_loop")
+RTF_FIGURES = ("rtf_process", "rtf_attached", "rtf_loop")  # the paired comparison's
 
 
 def print_comparison(results: dict[str, dict], base: dict[str, dict], baseline: Path) -> None:
     """Each configuration's real-time factors, baseline -> source, and the median of the
     paired runs' ratios."""
     print(f"against {baseline} (paired runs): RTF baseline -> this, median ratio of pairs")
-    names = ("with process start", "whole run", "tick loop")
+    names = ("with process start", "run, SUMO's start on", "tick loop")
     print(f"{'':22s}" + "".join(n.rjust(24) for n in names))
     for key, old in base.items():
         cells = [f"{old[f]:.1f} -> {results[key][f]:.1f} (x{old[f'ratio_{f}']:.2f})"
@@ -371,6 +378,7 @@ def print_table(results: dict[str, dict]) -> None:
     line("simulated [s]", "sim_s", "{:.1f}")
     line("RTF, with process start [x]", "rtf_process", "{:.1f}")
     line("RTF, whole run [x]", "rtf", "{:.1f}")
+    line("  with SUMO's steps before", "rtf_attached", "{:.1f}")
     line("RTF, tick loop [x]", "rtf_loop", "{:.1f}")
     line("perceived vehicles (mean)", "perceived", "{:.1f}")
     line("SUMO step length [s]", "step_s", "{:.2f}")

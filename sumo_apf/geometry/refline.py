@@ -337,7 +337,8 @@ class ReferenceLine:
         return s.reshape(shape), d.reshape(shape)
 
     def _nearest_rows(self, px, py, i0: np.ndarray, i1: np.ndarray) -> np.ndarray:
-        """Each point's nearest table row among rows i0..i1 (the first of equals).
+        """Each point's nearest table row among rows i0..i1 (the scan: the first of
+        equals; the tree: either of two at exactly the same distance).
 
         Every row of every window, as arrays: a route's lane shapes have windows of
         whole edges, thousands of rows for each of thousands of points. Those points ask
@@ -345,7 +346,8 @@ class ReferenceLine:
         answer where it is nearer than the farthest asked for (so no row left out is
         nearer); the rest are searched row by row."""
         width = int((i1 - i0).max(initial=0)) + 1
-        if width > _WIDE_WINDOW and len(px) > _WIDE_WINDOW:
+        wide = width > _WIDE_WINDOW and len(px) > _WIDE_WINDOW
+        if wide and np.isfinite(px).all() and np.isfinite(py).all():  # (the tree: finite)
             dist, near = self._tree.query(np.column_stack([px, py]), k=_TREE_ROWS)
             within = np.where((near >= i0[:, None]) & (near <= i1[:, None]), dist, np.inf)
             pick = within.argmin(axis=1)

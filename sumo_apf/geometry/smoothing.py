@@ -150,8 +150,9 @@ def _curvature(p: np.ndarray) -> np.ndarray:
     return np.hypot(*np.diff(p, 2, axis=0).T) / np.maximum(h[:-1] * h[1:], 1e-12)
 
 
-# [-] banded solves per axis before clarabel takes over (about one per bound the box holds)
-_MAX_BAND_SOLVES = 200
+# [-] banded solves per axis before clarabel takes over (about one per bound the box
+# holds): a solve costs ~1/60 of clarabel's on the same QP, whatever the road's length
+_MAX_BAND_SOLVES = 60
 _BEND_MARGIN = 15  # [-] points either side of a too-tight point that get the bound too
 _CURVATURE_PASSES = 4  # [-] solves at most; the second usually holds within 1 %
 _CURVATURE_TOLERANCE = 1.01  # [-] a bend this much over its bound counts as bounded
