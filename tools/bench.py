@@ -442,6 +442,10 @@ def main(argv=None) -> int:
                     "of the dense curve over END simulated s (tools/bench_fleet.py)")  # fmt: skip
     ap.add_argument("--json", type=Path, default=None, help="write the medians here")
     args = ap.parse_args(argv)
+    baseline = args.baseline.resolve() if args.baseline else None
+    if baseline is not None and not (baseline / "sumo_apf").is_dir():
+        print(f"bench: --baseline {baseline}: no sumo_apf package there", file=sys.stderr)
+        return 2
 
     paper = sorted((ROOT / "scenarios").glob("paper_s*.toml"))
     if args.scenarios is not None:
@@ -461,10 +465,6 @@ def main(argv=None) -> int:
     sys.path.insert(0, str(src))  # the in-process modes measure that checkout too
     print(f"source: {src}; medians over {args.repeats} repeats")
     planners = (*args.planners, *(() if args.no_floor else ("sumo",)))
-    baseline = args.baseline.resolve() if args.baseline else None
-    if baseline is not None and not (baseline / "sumo_apf").is_dir():
-        print(f"bench: --baseline {baseline}: no sumo_apf package there", file=sys.stderr)
-        return 2
     results, base_results = bench(configs, args.repeats, args.source, planners, baseline)
     if results:
         print_table(results)
