@@ -134,6 +134,13 @@ def test_short_run_prints_summary_and_writes_folder(tmp_path):
     summary = json.loads((tmp_path / "o" / "summary.json").read_text())
     assert summary["status"] == "complete" and summary["ended_by"] == "end time reached"
     assert summary["simulated_duration_s"] == pytest.approx(2.9, abs=0.1)
+    # the command's process froze its objects and exited: every file is whole
+    import pandas as pd
+
+    traj = pd.read_parquet(tmp_path / "o" / "trajectory.parquet")
+    assert len(traj) == summary["timing"]["controller_ticks"] > 100
+    assert len(pd.read_parquet(tmp_path / "o" / "traffic.parquet").columns) > 5
+    assert (tmp_path / "o" / "tripinfo.xml").read_text().rstrip().endswith("</tripinfos>")
 
 
 @pytest.mark.sumo
