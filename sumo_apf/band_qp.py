@@ -7,6 +7,8 @@ storage: ``bands[w - k, j] = H[j - k, j]``. The path smoothing QPs are of this f
 (a diagonal plus the third-difference penalty, w = 3, ~130 variables, every variable
 bounded): clarabel's interior point takes ~13 iterations of a 400-row KKT system; this
 takes a few banded Cholesky solves (LAPACK's ``pbsv``), as many as bounds come active.
+So is the road's box smoothing (``geometry.smoothing``: one axis of a route's 1 m points,
+thousands of variables, the box holding at a few corners).
 
 The method is the dual active set of Goldfarb and Idnani, on bounds only: from the
 minimiser over the free variables (the held ones and those with lo = hi fixed), add the
@@ -26,6 +28,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
+from scipy.linalg.blas import dsbmv
 from scipy.linalg.lapack import dpbsv
 
 from sumo_apf.qp import QpResult
@@ -142,13 +145,8 @@ class _Banded:
         self.bands, self.g, self.w = bands, g, w
 
     def gradient(self, x: np.ndarray) -> np.ndarray:
-        """H x + g."""
-        b, w = self.bands, self.w
-        y = b[w] * x + self.g
-        for k in range(1, w + 1):
-            y[:-k] += b[w - k, k:] * x[k:]
-            y[k:] += b[w - k, k:] * x[:-k]
-        return y
+        """H x + g (BLAS's banded product: a third of the bands' slices' time)."""
+        return dsbmv(self.w, 1.0, self.bands, x, beta=1.0, y=self.g)
 
     def multipliers(self, x: np.ndarray, at_lo: np.ndarray, at_hi: np.ndarray) -> np.ndarray:
         """Each bound's multiplier at x (>= 0 where its sign is right), inf off the set."""
@@ -157,25 +155,23 @@ class _Banded:
 
     def minimise(self, x: np.ndarray, free: np.ndarray) -> tuple[np.ndarray, bool]:
         """(x with its ``free`` entries the minimiser given the others, ok)."""
-        idx = np.flatnonzero(free)
         out = np.where(free, 0.0, x)
-        if not idx.size:
+        if not free.any():
             return out, True
-        w, b = self.w, self.bands
-        rhs = -self.gradient(out)[idx]
-        # H restricted to idx is banded too (dropping variables only brings entries
-        # closer to the diagonal): entry (a - k, a) is H's at offset idx[a] - idx[a - k]
-        sub = np.zeros((w + 1, idx.size))
-        sub[w] = b[w, idx]
-        for k in range(1, min(w, idx.size - 1) + 1):
-            offset = idx[k:] - idx[:-k]
-            near = offset <= w
-            sub[w - k, k:][near] = b[w - offset[near], idx[k:][near]]
-        _, sol, info = dpbsv(sub, rhs, lower=0)
+        # H with the other variables' rows and columns made rows of the identity: the
+        # free ones' system as it is (their coupling to the others moved to the right-
+        # hand side), and the others solved to their own values, still one band matrix
+        fixed = ~free
+        w = self.w
+        sub = self.bands.copy()
+        for k in range(1, w + 1):
+            sub[w - k, k:][fixed[k:] | fixed[:-k]] = 0.0
+        sub[w][fixed] = 1.0
+        rhs = np.where(free, -self.gradient(out), out)
+        _, sol, info = dpbsv(sub, rhs, lower=0, overwrite_ab=1, overwrite_b=1)
         if info != 0:
             return out, False
-        out[idx] = sol
-        return out, True
+        return sol, True
 
 
 def _result(x, status: str, t0: float, solves: int, active) -> QpResult:
