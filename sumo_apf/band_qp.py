@@ -131,6 +131,15 @@ def solve_banded_qp(
     return _result(np.full(n, np.nan), status, t0, solves, None)
 
 
+def upper_bands(M, w: int) -> np.ndarray:
+    """The upper bands of symmetric M (sparse or dense, bandwidth w) in the storage above:
+    ``bands[w - k, j] = M[j - k, j]``."""
+    bands = np.zeros((w + 1, M.shape[0]))
+    for k in range(w + 1):
+        bands[w - k, k:] = M.diagonal(k)
+    return bands
+
+
 def active_sides(res: QpResult, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(at_lo, at_hi): the active bounds of an answer of ``solve_banded_qp``, by side."""
     active = res.active if res.active is not None else np.zeros(res.x.size, bool)

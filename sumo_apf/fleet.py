@@ -220,10 +220,6 @@ class Fleet:
 
     def _release(self, c: Controlled, t: float, why: str, present: bool) -> None:
         began = time.perf_counter()
-        self._release_now(c, t, why, present)
-        self.release_time += time.perf_counter() - began
-
-    def _release_now(self, c: Controlled, t: float, why: str, present: bool) -> None:
         c.vehicle.release(why, present)
         c.released_s, c.released_why = t, why
         c.result, c.vehicle = c.vehicle.finish(), None  # its planner and plant go
@@ -232,6 +228,7 @@ class Fleet:
             self._logs[1].append(c.result.traffic)
             c.result.trajectory = c.result.traffic = None
         self.finished.append(self.active.pop(c.vid))
+        self.release_time += time.perf_counter() - began
 
     def release(self, vid: str, why: str = "released by the caller") -> None:
         """Give ``vid`` back to SUMO now (its logs and figures stay)."""

@@ -6,8 +6,6 @@ from __future__ import annotations
 
 import io
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -287,12 +285,10 @@ def test_run_progress_is_a_bar_on_a_terminal_only():
             assert "straight: 100%" in last and "1000/1000 m" in last and "t = 5.0 s" in last
 
 
-def test_a_run_without_a_bar_does_not_import_tqdm():
-    code = ("import io, sys; from sumo_apf.progress import RunProgress; "
-            "p = RunProgress('x', stream=io.StringIO()); p(0.0, 1.0, 2.0); p.close(); "
-            "print('tqdm' in sys.modules)")  # fmt: skip
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "False"
+def test_a_run_without_a_bar_does_not_import_tqdm(imports_of):
+    code = ("import io; from sumo_apf.progress import RunProgress; "
+            "p = RunProgress('x', stream=io.StringIO()); p(0.0, 1.0, 2.0); p.close()")  # fmt: skip
+    assert "tqdm" not in imports_of(code)
 
 
 def test_batch_progress_is_the_same_bar():

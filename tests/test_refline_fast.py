@@ -177,13 +177,9 @@ def test_the_interpolating_spline_is_scipys_cubic_spline(n):
     np.testing.assert_array_equal(breaks, want.x)
 
 
-def test_a_route_line_does_not_import_scipy_interpolate():
+def test_a_route_line_does_not_import_scipy_interpolate(imports_of):
     """Its import (scipy.optimize, scipy.special with it) was ~0.2 s of every start."""
-    import subprocess
-    import sys
-
-    code = ("import sys, numpy as np; from sumo_apf.geometry.refline import ReferenceLine; "
+    code = ("import numpy as np; from sumo_apf.geometry.refline import ReferenceLine; "
             "a = np.linspace(0, 3, 400); ReferenceLine(np.column_stack([50 * np.cos(a), "
-            "50 * np.sin(a)])); print('scipy.interpolate' in sys.modules)")  # fmt: skip
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "False"
+            "50 * np.sin(a)]))")  # fmt: skip
+    assert "scipy.interpolate" not in imports_of(code)

@@ -17,7 +17,7 @@ import clarabel
 import numpy as np
 import scipy.sparse as sp
 
-from sumo_apf.band_qp import solve_banded_qp
+from sumo_apf.band_qp import solve_banded_qp, upper_bands
 from sumo_apf.errors import GeometryError
 from sumo_apf.qp import PersistentQp
 
@@ -103,10 +103,7 @@ def _box_moves(H: sp.csc_matrix, g: np.ndarray, bound: np.ndarray) -> np.ndarray
     By the banded dual active set (the box binds at a few corners: 2-6 banded solves,
     ~10x faster than clarabel), clarabel where that does not finish."""
     n = g.size
-    bands = np.zeros((4, n))
-    for k in range(4):
-        bands[3 - k, k:] = H.diagonal(k)
-    res = solve_banded_qp(bands, g, -bound, bound, np.zeros(n, bool), np.zeros(0),
+    res = solve_banded_qp(upper_bands(H, 3), g, -bound, bound, np.zeros(n, bool), np.zeros(0),
                           max_iter=_MAX_BAND_SOLVES)  # fmt: skip
     if not res.ok:
         eye = sp.eye(n, format="csc")

@@ -65,7 +65,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from sumo_apf.band_qp import active_sides, solve_banded_qp
+from sumo_apf.band_qp import active_sides, solve_banded_qp, upper_bands
 from sumo_apf.config import ApfParams, BaselineParams, SimConfig, VehicleParams
 from sumo_apf.geometry.lanes import LaneLayout
 from sumo_apf.geometry.refline import ReferenceLine
@@ -240,10 +240,7 @@ class ReplannedSmoother:
         self.offsets = self.h * np.arange(n)  # [m] grid from the ego
         # The same P in band storage (``band_qp``): the re-planned path holds a few of its
         # bounds, and a few banded solves beat clarabel's ~13 interior-point steps
-        self._eye_bands, self._jerk_bands = np.zeros((4, n)), np.zeros((4, n))
-        self._eye_bands[3] = 1.0
-        for k in range(4):
-            self._jerk_bands[3 - k, k:] = self._jerk.diagonal(k)
+        self._eye_bands, self._jerk_bands = upper_bands(eye, 3), upper_bands(self._jerk, 3)
         self._held = np.zeros(n, bool)  # d_0, d_1 (the slope) and the last three
         self._held[[0, 1, n - 3, n - 2, n - 1]] = True
         # the last plan's active bounds (at_lo, at_hi) on the grid from the ego: the path's
