@@ -73,6 +73,7 @@ class LaneLayout:
             self._ends[i, sl] = sec.route_ends or (math.inf,) * len(sec.widths)
         self._lo = np.array([sec.first_lane for sec in sections])
         self._hi = np.array([sec.first_lane + len(sec.widths) - 1 for sec in sections])
+        self._lines = _lane_lines(self._centres, self._widths)
         # Plain-float copies for the scalar fast paths (one s per call, as in a tick).
         self._starts_list = starts.tolist()
         self._centres_lists = [self._centres[i].tolist() for i in range(len(sections))]
@@ -265,22 +266,15 @@ class LaneLayout:
     def lane_lines(self, s: np.ndarray | float) -> np.ndarray:
         """[m] (…, max_lanes + 1) boundary offsets: entry k is the right boundary of lane k
         (the last, the left boundary of the last lane); NaN where no lane borders it."""
-        i = self.section_index(s)
-        c, w = self._centres[i], self._widths[i]
-        right = c - 0.5 * w
-        left = c + 0.5 * w
-        # boundary k: lane k's right side, or lane k-1's left side where lane k is absent
-        last_left = left[..., -1:]
-        prev_left = np.concatenate([np.full_like(last_left, np.nan), left[..., :-1]], axis=-1)
-        lines = np.where(np.isnan(right), prev_left, right)
-        return np.concatenate([lines, last_left], axis=-1)
+        return self._lines[self.section_index(s)]
 
     def lane_of(self, s: np.ndarray | float, d: np.ndarray | float) -> np.ndarray:
         """[-] index of the lane whose boundaries hold d (clamped to the lanes present)."""
-        lines = self.lane_lines(s)
+        i = self.section_index(s)
         with np.errstate(invalid="ignore"):
-            above = np.sum(np.asarray(d)[..., None] >= lines, axis=-1)
-        return self.clamp_lane(s, self.lowest_lane(s) + above - 1)
+            above = np.sum(np.asarray(d)[..., None] >= self._lines[i], axis=-1)
+        lo = self._lo[i]
+        return clamp(lo + above - 1, lo, self._hi[i])
 
     def nearest_lane(self, s: np.ndarray | float, d: np.ndarray | float) -> np.ndarray:
         """Index of the lane whose centre is closest to d."""
@@ -295,3 +289,12 @@ class LaneLayout:
 
     def on_road(self, s: np.ndarray | float, d: np.ndarray | float) -> np.ndarray:
         return (np.asarray(d) >= self.right_edge(s)) & (np.asarray(d) <= self.left_edge(s))
+
+
+def _lane_lines(centres: np.ndarray, widths: np.ndarray) -> np.ndarray:
+    """``LaneLayout.lane_lines`` of every section: (sections, max_lanes + 1)."""
+    right, left = centres - 0.5 * widths, centres + 0.5 * widths
+    # boundary k: lane k's right side, or lane k-1's left side where lane k is absent
+    last_left = left[:, -1:]
+    prev_left = np.concatenate([np.full_like(last_left, np.nan), left[:, :-1]], axis=1)
+    return np.concatenate([np.where(np.isnan(right), prev_left, right), last_left], axis=1)
