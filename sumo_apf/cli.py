@@ -165,7 +165,9 @@ def build_request(args: argparse.Namespace, end: float | None = None, loaded=Non
             ego_type=getattr(args, "ego_type", None) or "",
             penetration=getattr(args, "penetration", None),
         )
-    ids = tuple(v for v in (args.ego or "ego").split(",") if v)
+    ids = tuple(v.strip() for v in (args.ego or "ego").split(",") if v.strip())
+    if not ids:
+        raise InputError(f"--ego {args.ego!r}: expected a vehicle id, or several: ID,ID,...")
     return RunRequest(
         sumocfg=config,
         out_dir=out,

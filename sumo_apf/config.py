@@ -514,6 +514,20 @@ def _validate(cfg: SimConfig) -> None:
             "max_brake_force",
         ),
         "mpc": ("horizon", "control_horizon", "min_speed", "approach_lateral_error"),
+        # the GDM's step, its forward share and the field's scales: 0 stalls or divides
+        "apf": (
+            "step_length",
+            "max_steps",
+            "min_forward_share",
+            "attraction_scale",
+            "repulsion_s",
+            "repulsion_d",
+            "min_barrier_ramp",
+            "path_spacing",
+            "min_smoothing_length",
+        ),
+        "speed": ("dt", "horizon", "max_speed"),
+        "baseline": ("path_length", "dt", "horizon"),
         "longitudinal": ("min_preview_distance", "max_accel", "max_decel"),
         "timing": ("plant_dt", "controller_dt", "planner_dt"),
         "plant": ("kinematic_blend_low",),
@@ -543,6 +557,11 @@ def _validate(cfg: SimConfig) -> None:
             value = getattr(getattr(cfg, section), name)
             if value <= 0:
                 raise ConfigError(f"{section}.{name} = {value}: expected a value > 0")
+    for section in ("speed", "baseline"):
+        if getattr(cfg, section).horizon < 2:
+            raise ConfigError(
+                f"{section}.horizon = {getattr(cfg, section).horizon}: expected at least 2 steps"
+            )
     if cfg.mpc.control_horizon > cfg.mpc.horizon:
         raise ConfigError(
             f"mpc.control_horizon = {cfg.mpc.control_horizon} exceeds mpc.horizon = "

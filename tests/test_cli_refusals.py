@@ -96,6 +96,31 @@ def test_argument_errors_are_one_line_not_the_usage(tmp_path, capsys, calls, arg
     assert "--help" in line and calls == [] and not out.exists()
 
 
+@pytest.mark.parametrize(
+    ("setting", "fragment"),
+    [("speed.dt=0", "speed.dt = 0.0: expected a value > 0"),
+     ("speed.horizon=1", "speed.horizon = 1: expected at least 2"),
+     ("baseline.horizon=0", "baseline.horizon = 0: expected a value > 0"),
+     ("apf.step_length=0", "apf.step_length = 0.0: expected a value > 0"),
+     ("apf.min_forward_share=0", "apf.min_forward_share"),
+     ("apf.attraction_scale=0", "apf.attraction_scale"),
+     ("apf.max_steps=0", "apf.max_steps")],
+)  # fmt: skip
+def test_settings_the_planners_cannot_run_with_are_refused(tmp_path, capsys, calls, setting,
+                                                          fragment):  # fmt: skip
+    """A GDM step of 0 or no forward share never reaches its goal; a speed planner with no
+    step or one step has no plan (each had run silently, or raised mid-run)."""
+    out = tmp_path / "o"
+    refused(capsys, ["run", STRAIGHT, "--set", setting, "--out", out], fragment)
+    assert calls == [] and not out.exists()
+
+
+def test_an_empty_ego_list_is_refused(tmp_path, capsys, calls):
+    """``--ego ,`` names no vehicle (it had fallen back to 'ego' without a word)."""
+    refused(capsys, ["run", STRAIGHT, "--ego", ",", "--out", tmp_path / "o"], "--ego ','")
+    assert calls == []
+
+
 def test_an_ego_type_the_simulation_does_not_define_is_refused(tmp_path, capsys):
     out = tmp_path / "o"  # the real run (SUMO): the vType is looked up before anything
     argv = ["run", NETWORKS / "curve_dense.sumocfg", "--ego-type", "nosuch", "--end", "5",

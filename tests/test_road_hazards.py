@@ -57,6 +57,34 @@ def test_two_changes_needed_put_the_wall_one_change_length_earlier():
     )
 
 
+def _turn_lane_then_later_turns() -> LaneLayout:
+    """Four lanes to 1000 m: the route leaves lane 0 at 300 m (lanes 1-3 go on), then
+    needs lane 3 from 900 m, where lanes 0-2 stop serving it: one change left by 300 m,
+    two more by 900 m (a turn lane here, turns further on)."""
+    return LaneLayout([LaneSection(0.0, (3.5,) * 4, route_ends=(300.0, 900.0, 900.0, INF))])
+
+
+def test_only_the_changes_due_close_behind_a_lane_end_move_its_wall():
+    """From lane 0 the route needs three changes left: one by 300 m, two more by 900 m.
+    The two later ones fit in the 600 m between: lane 0's wall stands at its own end (the
+    net count of 3 had put it two change lengths earlier, behind an ego that had changed
+    into the lane on a random network's ~100 m edges, which then drove into the junction
+    from a lane with no connection to its route). Where the later end is close behind,
+    it binds: with the route leaving lane 1 at 320 m, lane 0's wall is one change length
+    before that."""
+    params = RoadParams()
+    layout = _turn_lane_then_later_turns()
+    assert layout.route_changes(100.0, 0) == [(1, 300.0), (2, 900.0)]
+    speed = 20.0
+    spacing = change_length(speed, params)
+    assert layout.next_change(100.0, 0, spacing) == (1, 300.0)
+    walls = lane_end_walls(LINE, layout, 250.0, speed, Neighbours.empty(), params, 150.0)
+    assert walls.ids == ("lane-end:0",)
+    assert walls.s[0] == pytest.approx(300.0 - params.lane_end_margin, abs=0.1)
+    close = LaneLayout([LaneSection(0.0, (3.5,) * 3, route_ends=(300.0, 320.0, INF))])
+    assert close.next_change(100.0, 0, spacing) == (1, pytest.approx(320.0 - spacing))
+
+
 def _accel_lane_then_exit() -> LaneLayout:
     """An acceleration lane (lane 0) that ends at 200 m, two through lanes, then from
     400 m a deceleration lane (lane 0 again) that the route leaves by at 600 m."""
@@ -76,13 +104,13 @@ def test_an_acceleration_lane_before_an_exit_on_its_side_ends_with_a_wall():
     params = RoadParams()
     layout = _accel_lane_then_exit()
     assert layout.route_hops(100.0, 0) == [1, -1] and layout.changes_needed(100.0, 0) == 0
-    assert layout.next_change(100.0, 0) == (1, 1)
+    assert layout.next_change(100.0, 0) == (1, 200.0)
     assert layout.changes_left(100.0, 0) == 2 > layout.changes_left(100.0, 1) == 1
     walls = lane_end_walls(LINE, layout, 100.0, 30.0, Neighbours.empty(), params, 150.0)
     assert walls.ids == ("lane-end:0",)
     assert walls.s[0] == pytest.approx(200.0 - params.lane_end_margin, abs=0.1)
     # the deceleration lane itself serves the route: no wall there
-    assert layout.next_change(450.0, 0) == (0, 0)
+    assert layout.next_change(450.0, 0) == (0, INF)
 
 
 def test_red_is_a_stop_line_across_every_lane_and_green_is_not():

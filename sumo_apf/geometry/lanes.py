@@ -208,13 +208,14 @@ class LaneLayout:
         end = self._ends[i, clamp(lane, 0, self.max_lanes - 1)]
         return np.where(present, end, np.asarray(s, float))
 
-    def route_hops(self, s: float, lane: int) -> list[int]:
-        """[-] the signed lane changes the route needs from ``lane`` at one s, one per
-        lane end on the way (+ to the left): where the lane stops serving the route, to
-        the nearest lane that goes on (it may have appeared since, like an exit's
-        deceleration lane), then the same from there. Empty: the lane serves the route to
-        its end, or every lane ends where it does."""
-        hops = []
+    def route_changes(self, s: float, lane: int) -> list[tuple[int, float]]:
+        """(hop, by) pairs: the signed lane changes the route needs from ``lane`` at one s,
+        one per lane end on the way (+ to the left), each with the s [m] it must be done
+        by (the end of the lane it leaves): where the lane stops serving the route, to the
+        nearest lane that goes on (it may have appeared since, like an exit's deceleration
+        lane), then the same from there. Empty: the lane serves the route to its end, or
+        every lane ends where it does."""
+        changes = []
         for _ in range(_MAX_CHAINED_ENDS):
             end = self.route_end_at(s, lane)
             if not math.isfinite(end):
@@ -226,25 +227,37 @@ class LaneLayout:
             if not onward.size:
                 break  # every lane ends here: the route cannot be followed further
             nxt = int(onward[np.argmin(np.abs(onward - lane))])
-            hops.append(nxt - lane)
+            changes.append((nxt - lane, end))
             s, lane = before, nxt
-        return hops
+        return changes
+
+    def route_hops(self, s: float, lane: int) -> list[int]:
+        """[-] the hops of ``route_changes``."""
+        return [hop for hop, _ in self.route_changes(s, lane)]
 
     def changes_needed(self, s: float, lane: int) -> int:
         """[-] signed lane changes the route still needs from ``lane`` at one s, net (+ to
         the left; SUMO's bestLaneOffset): the sum of ``route_hops``."""
         return sum(self.route_hops(s, lane))
 
-    def next_change(self, s: float, lane: int) -> tuple[int, int]:
-        """(the first change the route needs from ``lane`` at one s, signed; how many to
-        plan for before this lane's end: the net count where the route needs several the
-        same way, at least the first's). An acceleration lane that ends before an exit on
-        the same side needs one change left, then one right: net 0, yet it ends; (0, 0)
-        only where the lane serves the route or every lane ends with it."""
-        hops = self.route_hops(s, lane)
-        if not hops:
-            return 0, 0
-        return hops[0], max(abs(sum(hops)), abs(hops[0]))
+    def next_change(self, s: float, lane: int, spacing: float = 0.0) -> tuple[int, float]:
+        """(the first change the route needs from ``lane`` at one s, signed, 0 if none;
+        the s [m] by which it must be made so that each later change still fits before
+        the lane end it is needed by, ``spacing`` [m] of road a change: the least over the
+        chained lane ends of end_k - (changes up to end_k - 1) x spacing, inf if none).
+        Only the ends close behind this lane's own count: two changes to an exit from
+        the lane next to it, not the changes for turns a kilometre on. An acceleration
+        lane that ends before an exit on the same side needs one change left, then one
+        right: net 0, yet it ends; (0, inf) only where the lane serves the route or
+        every lane ends with it."""
+        changes = self.route_changes(s, lane)
+        if not changes:
+            return 0, math.inf
+        by, made = math.inf, 0
+        for hop, end in changes:
+            made += abs(hop)
+            by = min(by, end - (made - 1) * spacing)
+        return changes[0][0], by
 
     def changes_left(self, s: float, lane: int) -> int:
         """[-] how many lane changes the route still needs from ``lane`` at one s, either

@@ -3,7 +3,8 @@
 A lane the route cannot follow further (it ends, or the route leaves it for an exit or a
 turn) ends in a *wall*: a virtual stopped vehicle across that lane (Apollo's stop wall),
 placed ``lane_end_margin`` before the end and, where more changes are still needed from
-that lane, one change length (speed x ``lane_change_time``) earlier per further change.
+that lane before the lane ends they serve, one change length (speed x
+``lane_change_time``) earlier per further change (``LaneLayout.next_change``).
 In the paper's terms it is a target obstacle like a stopped car: the Fig. 5 strategy
 leaves the lane with its own lane-change path and speed QP, no lane whose wall is near is
 ever a target, and an ego that finds no gap follows the wall and stops before the end.
@@ -74,10 +75,10 @@ def lane_end_walls(
         end = layout.route_end_at(ego_s, lane)
         if not math.isfinite(end):
             continue
-        _, needed = layout.next_change(ego_s, lane)
-        if needed == 0:  # every lane here ends: nothing better to change to
+        side, by = layout.next_change(ego_s, lane, change_length(ego_speed, params))
+        if side == 0:  # every lane here ends: nothing better to change to
             continue
-        wall = end - params.lane_end_margin - (needed - 1) * change_length(ego_speed, params)
+        wall = by - params.lane_end_margin
         if wall - ego_s > reach:
             continue
         s = wall + 0.5 * _WALL_LENGTH

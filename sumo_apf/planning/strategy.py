@@ -284,10 +284,11 @@ class ApfPlanner:
         worth it (their leader within D_t, if any, is faster than the TO)."""
         lanes, layout = [], self.road.layout
         reach = ego.s + self.cfg.strategy.plan_length
-        needed, count = layout.next_change(ego.s, self.lane)  # the first change's side
-        urgent = needed != 0 and float(layout.route_end(ego.s, self.lane)) - ego.s < (
-            count * max(ego.speed, 5.0) * self.cfg.road.urgency_time
-        )
+        # the first change's side, and whether it is due within urgency_time (with a
+        # further urgency_time for each change still needed before the lane end it serves)
+        spacing = max(ego.speed, 5.0) * self.cfg.road.urgency_time
+        needed, by = layout.next_change(ego.s, self.lane, spacing)
+        urgent = needed != 0 and by - ego.s < spacing
         left = layout.changes_left(ego.s, self.lane)
         for side in self.cfg.strategy.passing_sides.split(","):
             step = 1 if side == "left" else -1
