@@ -492,3 +492,40 @@ def test_keep_clear_holds_each_passed_obstacle_on_its_side():
     untouched = np.abs(s - 40.0) > 0.5 * (4.5 + veh.length) + p.path_spacing
     assert np.all(lo[untouched] == -5.0)
     assert np.all(hi[np.abs(s - 60.0) > 0.5 * (12.0 + veh.length) + p.path_spacing] == 12.0)
+
+
+def _change_out_of_an_ending_lane(layout: LaneLayout, target: int) -> GdmPath:
+    """From standstill in lane 2 (d = 6.4) at s = 40, out of it before its wall at
+    s = 55 (a lane end 15 m ahead), into ``target``: as the strategy plans it."""
+    wall = Obstacle(s=55.0, d=6.4, length=0.1, width=3.2)
+    field = HazardField(P, layout, 0.0, target, (wall,))
+    return plan_path(field, 40.0, 6.4, VehicleParams(), settle_by=55.0)
+
+
+def test_a_change_into_a_lane_that_ends_soon_after_settles_before_its_end():
+    """The middle lane of two changes to an exit: lane 1 ends at 95 m, the path's
+    settling tail (30 m past the raw path) would run past it, where D_target is lane 0's
+    centre, 3.2 m over. No path followed that step: an ego stood 75 s 40 m before the
+    exit, lane 1 free beside it. The tail now ends with the lane, in it."""
+    layout = LaneLayout([LaneSection(0.0, (3.2, 3.2, 3.2)), LaneSection(95.0, (3.2,))])
+    path = _change_out_of_an_ending_lane(layout, 1)
+    assert path.ok
+    assert path.s[-1] < 95.0
+    settled = path.s >= 55.0
+    np.testing.assert_allclose(path.d[settled], 3.2, atol=P.settle_tolerance + 1e-9)
+
+
+def test_a_change_into_a_lane_bending_away_at_the_path_end_is_feasible():
+    """Lane 1's centre moves 4 cm a metre across the line from 80 m on, past the path's
+    end (the line bends away from the lanes before a junction). The path's last three samples are
+    held flat at the centre's last value; the bounds around the moving centre excluded
+    them, so every change into it failed (a car stood 90 s at the end of its lane)."""
+    sections = [LaneSection(0.0, (3.2, 3.2, 3.2))]
+    for k in range(60):
+        shift = 0.04 * (k + 1)
+        sections.append(LaneSection(80.0 + k, (3.2, 3.2, 3.2),
+                                    offsets=(shift, 3.2 + shift, 6.4 + shift)))  # fmt: skip
+    path = _change_out_of_an_ending_lane(LaneLayout(sections), 1)
+    assert path.ok and path.s[-1] < 140.0
+    off = np.abs(path.d - LaneLayout(sections).centre(path.s, 1))
+    assert np.all(off[(path.s >= 55.0)][:-3] <= P.settle_tolerance + 1e-6)  # held flat after

@@ -256,6 +256,13 @@ def smooth(
     s0, d0 = float(raw.s[0]), float(raw.d[0])
     n = int(math.ceil((raw.s[-1] + p.settle_length - s0) / h)) + 1
     s = s0 + h * np.arange(n)
+    # The settling tail ends where the target lane does (one the route leaves for another
+    # lane soon after, as the middle lane of two changes to an exit): past it D_target is
+    # another lane's centre, a step no path follows, and every path into it failed.
+    gone = (s > raw.s[-1]) & ~field.layout.has_lane(s, field.target_lane)
+    if gone.any():
+        s = s[: max(int(np.argmax(gone)), 7)]
+        n = s.size
     y = np.interp(s, raw.s, raw.d)
     if raw.converged:  # the settling tail follows the target lane's centre (on real roads
         # it moves against the reference line where lanes merge or the line changes lane)
@@ -273,6 +280,10 @@ def smooth(
     keep_clear(s, raw, field.obstacles, vehicle, p, lo, hi)
     settle_in_lane(s, field, settle_by, p.settle_tolerance, lo, hi)
     keep_on_road(s, field, vehicle, np.where(early, d0, np.nan), lo, hi)
+    # The last three samples are held at d_end (d' = d'' = 0 there): where the target
+    # centre still moves there (into a bend of the line), bounds around it excluded them,
+    # and every path into the lane failed (a car stood 90 s at the end of its lane).
+    lo[-3:], hi[-3:] = np.minimum(lo[-3:], d_end), np.maximum(hi[-3:], d_end)
     kappa = min(
         p.lateral_accel_share * vehicle.friction * GRAVITY / v**2,  # eq 16 with a margin
         math.tan(vehicle.max_steer) / vehicle.wheelbase,  # the car's tightest turn
