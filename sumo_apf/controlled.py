@@ -61,7 +61,7 @@ TRAJECTORY_COLUMNS = {
 TRAFFIC_COLUMNS = {
     "t": float, "id": object, "x": float, "y": float, "yaw": float, "speed": float,
     "accel": float, "s": float, "d": float, "lane": np.int64, "length": float,
-    "width": float,
+    "width": float, "entering": bool,
 }  # fmt: skip
 PLANNERS = {"apf": ApfPlanner, "standard": StandardPlanner, "lane-keep": LaneKeepPlanner}
 
@@ -375,6 +375,7 @@ class ControlledVehicle:
                 t=t, id=np.array(traffic.ids, dtype=object), x=traffic.x, y=traffic.y,
                 yaw=traffic.yaw, speed=traffic.speed, accel=traffic.accel, s=traffic.s,
                 d=traffic.d, lane=traffic.lane, length=traffic.length, width=traffic.width,
+                entering=traffic.entering,
             )  # fmt: skip
 
     def finish(self) -> VehicleResult:

@@ -85,7 +85,9 @@ vehicle that left the perception range and came back is not bridged; at a tick t
 coincides (within 1 us) with an observation, that observation. Never extrapolated: a
 tick before a vehicle's first or after its last observation does not see it. ``lane``,
 ``length`` and ``width`` are held from the earlier observation, so a neighbour enters a
-lane at the first tick at or after the SUMO step that reports it there.
+lane at the first tick at or after the SUMO step that reports it there. A feeder placed
+where it will enter the ego's road (``entering``: the planner's prior, not where it is)
+counts as on another road (lane -1) until it is on it.
 
 Following TTC (the SSM car-following definition). The leader in lane L is the vehicle
 with ``lane`` = L whose footprint centre is ahead of the ego's (in s) with the smallest
@@ -219,10 +221,20 @@ def align_traffic(t_ego: np.ndarray, traffic: pd.DataFrame) -> NeighbourTicks:
         speed=lerp(col["speed"]),
         s=lerp(col["s"]),
         d=lerp(col["d"]),
-        lane=traffic["lane"].to_numpy()[order][row].astype(np.int64),
+        lane=_lanes(traffic)[order][row],
         length=traffic["length"].to_numpy(dtype=float)[order][row],
         width=traffic["width"].to_numpy(dtype=float)[order][row],
     )
+
+
+def _lanes(traffic: pd.DataFrame) -> np.ndarray:
+    """Each row's lane, -1 (another road) for a feeder placed where it will enter
+    (``entering``; logs written before it have none): a car on a side road 20 m away,
+    placed in the ego's lane at its entry, was a leader at a gap of -4.9 m."""
+    lane = traffic["lane"].to_numpy().astype(np.int64)
+    if "entering" in traffic:
+        lane = np.where(traffic["entering"].to_numpy(dtype=bool), -1, lane)
+    return lane
 
 
 def ego_footprint_centre(x, y, yaw, vehicle: VehicleParams) -> tuple[np.ndarray, np.ndarray]:

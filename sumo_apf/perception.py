@@ -59,12 +59,17 @@ class Neighbours(_Vehicles):
     # will enter); by default d -+ width / 2
     d_lo: np.ndarray | None = None
     d_hi: np.ndarray | None = None
+    # True: a feeder, its (s, d, lane) where it will enter the ego's road, not where it is
+    # (a planning prior; the logs' following gaps and TTCs leave it out); by default False
+    entering: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         if self.d_lo is None:
             object.__setattr__(self, "d_lo", self.d - 0.5 * self.width)
         if self.d_hi is None:
             object.__setattr__(self, "d_hi", self.d + 0.5 * self.width)
+        if self.entering is None:
+            object.__setattr__(self, "entering", np.zeros(len(self.ids), dtype=bool))
 
     def __len__(self) -> int:
         return len(self.ids)
@@ -116,7 +121,8 @@ class Neighbours(_Vehicles):
         return cls((), z, z, z, z, z, z, z, z, z, np.zeros(0, dtype=int))
 
 
-_ARRAYS = ("x", "y", "yaw", "speed", "accel", "length", "width", "s", "d", "lane", "d_lo", "d_hi")
+_ARRAYS = ("x", "y", "yaw", "speed", "accel", "length", "width", "s", "d", "lane", "d_lo", "d_hi",
+           "entering")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -189,7 +195,7 @@ def place_on_road(
     d_lo[feeder] = d[feeder] - 0.5 * det.width[feeder]
     d_hi[feeder] = d[feeder] + 0.5 * det.width[feeder]
     return Neighbours(det.ids, x, y, det.yaw, speed, det.accel, det.length, det.width, s, d, lane,
-                      d_lo, d_hi)  # fmt: skip
+                      d_lo, d_hi, feeder)  # fmt: skip
 
 
 def _lateral_extent(

@@ -152,6 +152,9 @@ def test_a_feeder_waiting_on_its_approach_is_not_yet_in_the_egos_lane():
     assert placed.lane.tolist() == [0, -1]
     assert placed.s[0] == pytest.approx(200.0) and placed.d[0] == pytest.approx(0.0)
     assert placed.on_corridor().ids == ("moving",)
+    # placed where it will enter, not where it is (the logs' following metrics skip it)
+    assert placed.entering.tolist() == [True, False]
+    assert placed.on_corridor().entering.tolist() == [True]
 
 
 def test_a_car_in_the_junction_where_the_route_ends_is_in_the_way_only_right_there():

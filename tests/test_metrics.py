@@ -45,7 +45,8 @@ def trajectory(t, s, speed, d=0.0, lane=0, mode="keep", **columns) -> pd.DataFra
     return frame
 
 
-def vehicle(vid, t, s, speed, d=0.0, lane=0, yaw=0.0, length=LEAD_LENGTH, width=LEAD_WIDTH):
+def vehicle(vid, t, s, speed, d=0.0, lane=0, yaw=0.0, length=LEAD_LENGTH, width=LEAD_WIDTH,
+            entering=False):  # fmt: skip
     """Traffic rows of one vehicle; s, d of its footprint centre."""
     t = np.asarray(t, dtype=float)
     n = len(t)
@@ -58,7 +59,7 @@ def vehicle(vid, t, s, speed, d=0.0, lane=0, yaw=0.0, length=LEAD_LENGTH, width=
             "t": t, "id": vid, "x": full(s), "y": full(d), "yaw": full(yaw),
             "speed": full(speed), "accel": 0.0, "s": full(s), "d": full(d),
             "lane": np.broadcast_to(lane, (n,)).astype(np.int64), "length": length,
-            "width": width,
+            "width": width, "entering": np.broadcast_to(entering, (n,)).astype(bool),
         }
     )  # fmt: skip
 
@@ -496,3 +497,19 @@ def test_crossing_traffic_on_another_road_is_a_junction_conflict_not_a_leader():
     assert summary["junction_conflict_ids"] == ["cross"]
     # on another road: never the ego's leader, whatever its projection says
     assert not per_tick["leader_id"].astype(str).eq("cross").any()
+
+
+def test_a_feeder_placed_where_it_will_enter_is_no_leader():
+    """A car on a side road that will turn into the ego's road ahead is placed, for the
+    planner, in the ego's lane at its entry (``entering``); it is 20 m off, on the side
+    road. As a leader it gave a gap of -4.9 m and a TTC of 0 on a generated grid with no
+    contact. Flagged, it is on another road for the metrics; unflagged, the same rows lead."""
+    t = np.arange(0.0, 2.0, 0.05)
+    traj = trajectory(t, 10.0 * t, 10.0)
+    beside = dict(t=t, s=10.0 * t + 1.0, speed=5.0)  # overlapping the ego along s
+    placed = vehicle("side", entering=True, **beside)
+    summary, per_tick = metrics.compute(traj, traffic(placed), VehicleParams())
+    assert not per_tick["leader_id"].astype(str).eq("side").any()
+    assert summary["min_gap_m"] == math.inf and summary["min_ttc_s"] == math.inf
+    summary, _ = metrics.compute(traj, traffic(vehicle("side", **beside)), VehicleParams())
+    assert summary["min_gap_m"] < 0.0
