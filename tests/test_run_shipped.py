@@ -185,3 +185,18 @@ def test_road_loads_and_has_ego(cfg):
     )  # fmt: skip
     assert result.returncode == 0, result.stderr
     assert "Error" not in result.stderr
+
+
+def test_a_fleet_runs_at_fault_contacts_are_counted(tmp_path):
+    """A run of several driven vehicles lists who was at fault in each event; one ego's
+    says ``ego_at_fault``. Both count (a fleet's at-fault contact had read as none)."""
+    import json
+
+    events = [{"t": 1.0, "vehicles": ["a", "b"], "at_fault": ["a"]},
+              {"t": 2.0, "vehicles": ["a", "c"], "at_fault": []},
+              {"t": 3.0, "other": "d", "ego_at_fault": True}]  # fmt: skip
+    (tmp_path / "summary.json").write_text(json.dumps(
+        {"status": "complete", "ended_by": "end time reached", "collisions": 3,
+         "collision_events": events}))  # fmt: skip
+    row = run_shipped.measure(tmp_path, tmp_path / "none.sumocfg", "a", "apf")
+    assert (row.collisions, row.at_fault) == (3, 2)

@@ -16,7 +16,8 @@ as ``run.stderr``).  Then the run folder is read and one row printed per run:
 
 * ``status``, ``ended_by``, ``route_completed`` from summary.json (``error`` and
   the last stderr line when the run left no summary.json);
-* ``at_fault``: collision events with ``ego_at_fault`` true (of ``collisions``);
+* ``at_fault``: collision events with ``ego_at_fault`` true, or with a driven vehicle
+  in ``at_fault`` (a run of several driven vehicles), of ``collisions``;
 * ``dev_p90_m``, ``dev_max_m``: lane-centre deviation outside lane changes,
   measured against the network's OWN lane shapes (sumolib), not the package's
   geometry: for every trajectory row whose ``mode`` is not ``change`` and that is
@@ -284,7 +285,8 @@ def measure(run_dir: Path, sumocfg: Path, ego: str, planner: str) -> Row:
                    None, None, 0, None, str(run_dir))  # fmt: skip
     summary = json.loads(summary_path.read_text(encoding="utf-8"))
     events = summary.get("collision_events", [])
-    at_fault = sum(1 for e in events if e.get("ego_at_fault"))
+    # one ego's events say ego_at_fault; a fleet's (several driven) list who was at fault
+    at_fault = sum(1 for e in events if e.get("ego_at_fault") or e.get("at_fault"))
     p90 = dmax = red = None
     n = 0
     traj_path = run_dir / "trajectory.parquet"
