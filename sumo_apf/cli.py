@@ -165,7 +165,8 @@ def build_request(args: argparse.Namespace, end: float | None = None, loaded=Non
             ego_type=getattr(args, "ego_type", None) or "",
             penetration=getattr(args, "penetration", None),
         )
-    ids = tuple(v.strip() for v in (args.ego or "ego").split(",") if v.strip())
+    ids = tuple(v.strip() for v in (args.ego if args.ego is not None else "ego").split(",")
+                if v.strip())  # fmt: skip
     if not ids:
         raise InputError(f"--ego {args.ego!r}: expected a vehicle id, or several: ID,ID,...")
     return RunRequest(

@@ -233,7 +233,8 @@ def _lanes(traffic: pd.DataFrame) -> np.ndarray:
     placed in the ego's lane at its entry, was a leader at a gap of -4.9 m."""
     lane = traffic["lane"].to_numpy().astype(np.int64)
     if "entering" in traffic:
-        lane = np.where(traffic["entering"].to_numpy(dtype=bool), -1, lane)
+        entering = traffic["entering"].fillna(False).to_numpy(dtype=bool)  # (older logs')
+        lane = np.where(entering, -1, lane)
     return lane
 
 

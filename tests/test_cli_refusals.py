@@ -115,9 +115,10 @@ def test_settings_the_planners_cannot_run_with_are_refused(tmp_path, capsys, cal
     assert calls == [] and not out.exists()
 
 
-def test_an_empty_ego_list_is_refused(tmp_path, capsys, calls):
+@pytest.mark.parametrize("ego", [",", "", " "])
+def test_an_empty_ego_list_is_refused(tmp_path, capsys, calls, ego):
     """``--ego ,`` names no vehicle (it had fallen back to 'ego' without a word)."""
-    refused(capsys, ["run", STRAIGHT, "--ego", ",", "--out", tmp_path / "o"], "--ego ','")
+    refused(capsys, ["run", STRAIGHT, "--ego", ego, "--out", tmp_path / "o"], f"--ego {ego!r}")
     assert calls == []
 
 

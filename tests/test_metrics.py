@@ -502,14 +502,20 @@ def test_crossing_traffic_on_another_road_is_a_junction_conflict_not_a_leader():
 def test_a_feeder_placed_where_it_will_enter_is_no_leader():
     """A car on a side road that will turn into the ego's road ahead is placed, for the
     planner, in the ego's lane at its entry (``entering``); it is 20 m off, on the side
-    road. As a leader it gave a gap of -4.9 m and a TTC of 0 on a generated grid with no
+    road (its x, y). As a leader it gave a gap of -4.9 m and a TTC of 0 on a generated grid with no
     contact. Flagged, it is on another road for the metrics; unflagged, the same rows lead."""
     t = np.arange(0.0, 2.0, 0.05)
     traj = trajectory(t, 10.0 * t, 10.0)
     beside = dict(t=t, s=10.0 * t + 1.0, speed=5.0)  # overlapping the ego along s
-    placed = vehicle("side", entering=True, **beside)
+
+    def off_the_road(rows):  # where it is: on the side road, 20 m to the ego's left
+        return rows.assign(y=rows["y"] + 20.0, yaw=math.pi / 2)
+
+    placed = off_the_road(vehicle("side", entering=True, **beside))
     summary, per_tick = metrics.compute(traj, traffic(placed), VehicleParams())
     assert not per_tick["leader_id"].astype(str).eq("side").any()
     assert summary["min_gap_m"] == math.inf and summary["min_ttc_s"] == math.inf
-    summary, _ = metrics.compute(traj, traffic(vehicle("side", **beside)), VehicleParams())
+    assert summary["collisions"] == 0
+    unflagged = off_the_road(vehicle("side", **beside))
+    summary, _ = metrics.compute(traj, traffic(unflagged), VehicleParams())
     assert summary["min_gap_m"] < 0.0

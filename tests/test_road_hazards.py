@@ -48,9 +48,9 @@ def test_a_lane_that_ends_gets_a_wall_before_its_end():
 def test_two_changes_needed_put_the_wall_one_change_length_earlier():
     params = RoadParams()
     layout = _layout(500.0, 500.0)  # lanes 0 and 1 both end: from lane 0, two changes left
-    walls = lane_end_walls(LINE, layout, 400.0, 25.0, Neighbours.empty(), params, 150.0)
+    walls = lane_end_walls(LINE, layout, 360.0, 25.0, Neighbours.empty(), params, 150.0)
     by_id = dict(zip(walls.ids, walls.s, strict=True))
-    assert layout.changes_needed(400.0, 0) == 2 and layout.changes_needed(400.0, 1) == 1
+    assert layout.changes_needed(360.0, 0) == 2 and layout.changes_needed(360.0, 1) == 1
     assert by_id["lane-end:1"] == pytest.approx(500.0 - params.lane_end_margin, abs=0.1)
     assert by_id["lane-end:0"] == pytest.approx(
         500.0 - params.lane_end_margin - change_length(25.0, params), abs=0.1
@@ -83,6 +83,19 @@ def test_only_the_changes_due_close_behind_a_lane_end_move_its_wall():
     assert walls.s[0] == pytest.approx(300.0 - params.lane_end_margin, abs=0.1)
     close = LaneLayout([LaneSection(0.0, (3.5,) * 3, route_ends=(300.0, 320.0, INF))])
     assert close.next_change(100.0, 0, spacing) == (1, pytest.approx(320.0 - spacing))
+
+
+def test_a_lane_end_keeps_its_wall_when_the_ego_is_past_the_early_one():
+    """Lanes 0 and 1 stop serving the route at 300 and 320 m: from lane 0 the first
+    change is due one change length before 320 m (220 m at 20 m/s). An ego already at
+    250 m in lane 0 is late for the second; its lane's own end still gets its wall
+    (behind the ego, the early wall was none at all)."""
+    params = RoadParams()
+    close = LaneLayout([LaneSection(0.0, (3.5,) * 3, route_ends=(300.0, 320.0, INF))])
+    walls = lane_end_walls(LINE, close, 250.0, 20.0, Neighbours.empty(), params, 150.0)
+    by_id = dict(zip(walls.ids, walls.s, strict=True))
+    assert by_id["lane-end:0"] == pytest.approx(300.0 - params.lane_end_margin, abs=0.1)
+    assert by_id["lane-end:1"] == pytest.approx(320.0 - params.lane_end_margin, abs=0.1)
 
 
 def _accel_lane_then_exit() -> LaneLayout:

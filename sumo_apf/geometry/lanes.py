@@ -23,7 +23,7 @@ from sumo_apf.errors import GeometryError
 from sumo_apf.geometry import clamp
 
 _BEFORE_END = 0.5  # [m] a lane's end is looked at this far before it
-_MAX_CHAINED_ENDS = 8  # [-] lane ends followed in one changes_needed (a route has few)
+_MAX_CHAINED_ENDS = 8  # [-] lane ends followed in one route_changes (a route has few)
 
 
 @dataclass(frozen=True)
@@ -256,7 +256,7 @@ class LaneLayout:
         by, made = math.inf, 0
         for hop, end in changes:
             made += abs(hop)
-            by = min(by, end - (made - 1) * spacing)
+            by = min(by, end - max(made - 1, 0) * spacing)
         return changes[0][0], by
 
     def changes_left(self, s: float, lane: int) -> int:

@@ -260,15 +260,18 @@ def smooth(
     # lane soon after, as the middle lane of two changes to an exit): past it D_target is
     # another lane's centre, a step no path follows, and every path into it failed.
     gone = (s > raw.s[-1]) & ~field.layout.has_lane(s, field.target_lane)
+    held = math.inf  # [m] the tail follows the target centre up to here, then holds it
     if gone.any():
-        s = s[: max(int(np.argmax(gone)), 7)]
+        first = int(np.argmax(gone))
+        held = float(s[first - 1])
+        s = s[: max(first, 7)]
         n = s.size
     y = np.interp(s, raw.s, raw.d)
     if raw.converged:  # the settling tail follows the target lane's centre (on real roads
         # it moves against the reference line where lanes merge or the line changes lane)
         tail = s > raw.s[-1]
-        y[tail] = field.target_centre(s[tail])
-        d_end = float(field.target_centre(s[-1]))
+        y[tail] = field.target_centre(np.minimum(s[tail], held))
+        d_end = float(field.target_centre(min(float(s[-1]), held)))
     else:
         d_end = float(raw.d[-1])
     ell = max(p.min_smoothing_length, v * p.smoothing_time)
@@ -277,13 +280,14 @@ def smooth(
     lo, hi = _raw_range(field, raw, s, d_end)
     lo += np.where(early, min(start_slope, 0.0) * ell, 0)
     hi += np.where(early, max(start_slope, 0.0) * ell, 0)
-    keep_clear(s, raw, field.obstacles, vehicle, p, lo, hi)
     settle_in_lane(s, field, settle_by, p.settle_tolerance, lo, hi)
-    keep_on_road(s, field, vehicle, np.where(early, d0, np.nan), lo, hi)
     # The last three samples are held at d_end (d' = d'' = 0 there): where the target
-    # centre still moves there (into a bend of the line), bounds around it excluded them,
-    # and every path into the lane failed (a car stood 90 s at the end of its lane).
+    # centre still moves there (into a bend of the line), the bands around it (the raw
+    # range, the settling) excluded them, and every path into the lane failed (a car
+    # stood 90 s at the end of its lane). The obstacles and the road still bound them.
     lo[-3:], hi[-3:] = np.minimum(lo[-3:], d_end), np.maximum(hi[-3:], d_end)
+    keep_clear(s, raw, field.obstacles, vehicle, p, lo, hi)
+    keep_on_road(s, field, vehicle, np.where(early, d0, np.nan), lo, hi)
     kappa = min(
         p.lateral_accel_share * vehicle.friction * GRAVITY / v**2,  # eq 16 with a margin
         math.tan(vehicle.max_steer) / vehicle.wheelbase,  # the car's tightest turn

@@ -79,6 +79,8 @@ def lane_end_walls(
         if side == 0:  # every lane here ends: nothing better to change to
             continue
         wall = by - params.lane_end_margin
+        if wall <= ego_s:  # too late for the changes after this one: its own end stands
+            wall = end - params.lane_end_margin
         if wall - ego_s > reach:
             continue
         s = wall + 0.5 * _WALL_LENGTH
