@@ -444,3 +444,23 @@ def test_no_change_on_a_path_tighter_than_the_car_can_turn(monkeypatch, shape, b
     monkeypatch.setattr(strategy, "plan_path", lambda *a, **k: _shaped_path(a[1], shape))
     ref = p.plan(ego_at(100.0, 0.0, 0, speed=5.0), traffic(("to", 140.0, 0.0, 0, 0.0)))
     assert (ref.mode == "change") == begun
+
+
+def test_a_sharp_change_enters_the_lane_with_its_nose_first():
+    """A change 3.2 m across within ~10 m (from standstill at a lane end) heads ~20 deg
+    off the road: its front corner reaches the target lane metres before a footprint
+    held square to the road would. The entry is where that corner crosses the lane's
+    edge, checked against the car's corner on the path's own geometry."""
+    lay = layout((3.2, 3.2))
+    p = planner(lay)
+    s = np.arange(0.0, 30.0, 1.0)
+    d = 3.2 - 3.2 * np.clip((s - 5.0) / 10.0, 0.0, 1.0)  # lane 1's centre to lane 0's
+    path = GdmPath(s, d, True, 0, True, s, d)
+    enter = p._entry(0.0, path, 0)
+    veh = p.cfg.vehicle
+    heading = np.arctan(np.gradient(d, s))
+    corner = d - 0.5 * veh.width * np.cos(heading) - veh.cg_to_front * np.abs(np.sin(heading))
+    first = s[np.argmax(corner < 1.6)]  # the front-right corner past lane 0's left edge
+    square = s[np.argmax(d - 0.5 * veh.width < 1.6)]  # a footprint held square to the road
+    assert enter == pytest.approx(first)
+    assert enter < square - 1.0
