@@ -52,6 +52,21 @@ def test_exit_is_reached_from_the_left_lane(tmp_path):
     assert np.all(np.diff(lanes) <= 0)  # never away from the exit
 
 
+def test_an_exit_two_changes_away_where_the_line_bends_off_is_taken(tmp_path):
+    """A hand-built highway (tests/data/exit_two_changes) at SUMO steps of 1 s, in
+    traffic: the exit ego departs in the left lane and needs two changes right onto a
+    deceleration lane, where the reference line bends off onto the ramp. Its path into
+    the middle lane settled past that lane's end, in the exit lane's centre 3.2 m over,
+    so no change was ever planned: it stood 64 s before the diverge for good, the
+    middle lane free beside it."""
+    out = tmp_path / "out"
+    summary = run(RunRequest(sumocfg=Path(__file__).parent / "data" / "exit_two_changes" /
+                             "hw.sumocfg", out_dir=out, ego_id="fexit.2", end=150.0,
+                             desired_speed_from_sumo=True))  # fmt: skip
+    _completed_without_fault(summary)
+    assert summary["route_edges"][-1] == "ramp_out" and summary["lane_changes"] == 2
+
+
 def test_red_lights_are_stop_lines(tmp_path):
     summary, traj = _run(tmp_path, "grid_signals/grid_signals.sumocfg")
     _completed_without_fault(summary)
