@@ -96,10 +96,16 @@ class PlanningRoad:
         s = np.linspace(s0, min(s1, self.line.length), _LANE_SAMPLES)
         return bool(np.all(self.layout.has_lane(s, lane)))
 
-    def touches(self, s: np.ndarray, d: np.ndarray, lane: int) -> np.ndarray:
-        """Whether the ego's footprint centred at (s, d) [m] reaches into ``lane``."""
-        reach = 0.5 * (self.layout.width(s, lane) + self.vehicle.width)
-        return np.abs(d - self.centre(s, lane)) < reach
+    def touches(
+        self, s: np.ndarray, d: np.ndarray, lane: int, slope: np.ndarray | float = 0.0
+    ) -> np.ndarray:
+        """Whether the ego's footprint at (s, d) [m] (its CG) reaches into ``lane``, headed
+        at ``slope`` dd/ds to the road: its front corner on that side (square to the road
+        with slope 0, the half width)."""
+        heading = np.arctan(slope)
+        veh = self.vehicle
+        half = 0.5 * veh.width * np.cos(heading) + veh.cg_to_front * np.abs(np.sin(heading))
+        return np.abs(d - self.centre(s, lane)) < 0.5 * self.layout.width(s, lane) + half
 
     def lane_of(self, s: np.ndarray, d: np.ndarray) -> np.ndarray:
         """[-] index of the lane holding each (s, d) [m] (clamped to the road's lanes)."""

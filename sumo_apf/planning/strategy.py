@@ -388,11 +388,7 @@ class ApfPlanner:
         bends sharply, and its nose swings into the lane long before the centre crosses:
         with the footprint held square to the road, a forced merge at 1 m/s was "not yet
         in" with its nose 1.5 m in the lane, where the car it let pass touched it."""
-        veh = self.cfg.vehicle
-        heading = np.arctan(path.slope)
-        half = 0.5 * veh.width * np.cos(heading) + veh.cg_to_front * np.abs(np.sin(heading))
-        reach = 0.5 * self.road.layout.width(path.s, lane) + half
-        inside = (np.abs(path.d - self.road.centre(path.s, lane)) < reach) & (path.s >= s)
+        inside = self.road.touches(path.s, path.d, lane, path.slope) & (path.s >= s)
         return float(path.s[int(np.argmax(inside))] - s) if inside.any() else 0.0
 
     def _others_in(
