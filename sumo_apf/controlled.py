@@ -66,6 +66,8 @@ TRAFFIC_COLUMNS = {
 PLANNERS = {"apf": ApfPlanner, "standard": StandardPlanner, "lane-keep": LaneKeepPlanner}
 
 _REAR_END_OFFSET = 1.5  # [m] a contact from behind within this lateral offset is a rear-end
+# [m/s] lateral speeds within this of each other: neither moved into the other more
+_LATERAL_NOISE = 0.1
 # [m] shortest route ahead of the vehicle at take-over that is driven: below it a run has
 # a handful of ticks (and a route under ~11 m cannot even be fitted with a spline).
 _MIN_ROUTE_AHEAD = 20.0
@@ -246,6 +248,7 @@ class ControlledVehicle:
         det = bridge.detections()
         self.traffic = place_on_road(det, line, layout, route.corridor, self.s)
         self._log_traffic(t0)  # what the first ticks see, for the metrics
+        self._t_observed = t0  # [s] when self.traffic and self.d were read
         self._front = cfg.vehicle.cg_to_front
         self.signals = bridge.next_signals(self.s + self._front, cfg.ego.perception_range)
         self.junctions = setup.junctions if setup.planner != "sumo" else None
@@ -305,7 +308,9 @@ class ControlledVehicle:
         self.ego.observe(self.bridge, t)
         self.pose = pose = self.ego.pose
         clock.lap("sumo_io")
-        perceived = self.traffic.ids
+        before, d_before, t_before = self.traffic, self.d, self._t_observed
+        self._t_observed = t
+        perceived = before.ids
         route = self.route
         self.s, self.d = s, d = self.frenet(pose.x, pose.y)
         det = self.bridge.detections()
@@ -316,7 +321,8 @@ class ControlledVehicle:
         clock.lap("perception")
         self._log_traffic(t)
         clock.lap("logging")
-        check_contacts(t, pose, s, d, self.ego.mode, self.traffic, self.cfg, self.contacts)
+        check_contacts(t, pose, s, d, self.ego.mode, self.traffic, self.cfg, self.contacts,
+                       (t_before, d_before, before))  # fmt: skip
         self.sumo_contacts.update(t, {
             _other(c, self.vid): {"type": c.type} for c in step.collisions
             if self.vid in (c.collider, c.victim)
@@ -456,11 +462,17 @@ def _max_abs(values: np.ndarray) -> float:
     return float(np.max(np.abs(finite))) if finite.size else 0.0
 
 
-def check_contacts(t, pose, s, d, mode, traffic, cfg: SimConfig, tracker: CollisionTracker) -> None:
+def check_contacts(t, pose, s, d, mode, traffic, cfg: SimConfig, tracker: CollisionTracker,
+                   before: tuple | None = None) -> None:  # fmt: skip
     """Our own footprint check of the vehicle against every perceived one.
 
     A contact counts as caused by the other vehicle (``ego_at_fault`` false) when it
-    came from behind in the ego's lane while the ego was not changing lane.
+    came from behind in the ego's lane while the ego was not changing lane, or when the
+    other moved sideways into the ego: its lateral speed towards the ego, over the last
+    step, more than the ego's towards it (by ``_LATERAL_NOISE``). ``before``: (t [s],
+    d [m], traffic) of the step before, for those speeds (None: not used). SUMO's drivers
+    change lanes in one step by default, and see a driven car in one lane only: one
+    jumped into the lane a changing ego was leaving, onto its rear corner.
     """
     v = cfg.vehicle
     shift = v.cg_to_front - 0.5 * v.length  # CG -> footprint centre, along the heading
@@ -478,12 +490,28 @@ def check_contacts(t, pose, s, d, mode, traffic, cfg: SimConfig, tracker: Collis
         rel = np.array([math.cos(pose.yaw), math.sin(pose.yaw)]) * pose.speed
         rel -= np.array([math.cos(traffic.yaw[i]), math.sin(traffic.yaw[i])]) * traffic.speed[i]
         from_behind = traffic.s[i] < s and abs(traffic.d[i] - d) < _REAR_END_OFFSET
+        rear_ended = from_behind and mode != "change"
         touching[traffic.ids[i]] = {
             "relative_speed_mps": float(np.hypot(*rel)),
             "ego_mode": mode,
-            "ego_at_fault": not (from_behind and mode != "change"),
+            "ego_at_fault": not (rear_ended or _moved_into(before, traffic, i, t, d)),
         }
     tracker.update(t, touching)
+
+
+def _moved_into(before: tuple | None, traffic, i: int, t: float, d: float) -> bool:
+    """Whether traffic vehicle i came sideways towards the ego (at d [m], time t [s])
+    faster than the ego went towards it, over the step since ``before`` (t, d, traffic)."""
+    if before is None:
+        return False
+    t0, d0, previous = before
+    vid = traffic.ids[i]
+    if t0 is None or not t > t0 or vid not in previous.ids:
+        return False
+    dt = t - t0
+    other_rate = (traffic.d[i] - previous.d[previous.ids.index(vid)]) / dt
+    side = math.copysign(1.0, traffic.d[i] - d)  # where the other is, across the road
+    return -side * other_rate > max(side * (d - d0) / dt, 0.0) + _LATERAL_NOISE
 
 
 def _within_reach(cx: float, cy: float, radius: float, traffic) -> np.ndarray:

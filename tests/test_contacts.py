@@ -35,3 +35,37 @@ def test_broad_phase_gives_the_footprint_tests_contacts(seed):
         traffic.ids[i] for i in np.flatnonzero(overlaps(ego, corners(x, y, yaw, length, width)))
     }
     assert {e["other"] for e in tracker.events} == want
+
+
+def _side_by_side(other_d_before: float, ego_d_before: float, before: bool = True):
+    """A contact on a straight road along x (s = x, d = y): the ego's footprint centred
+    at (0, 2), heading 0.15 rad to the left, its rear corner on a car at (-2, 0.4). The
+    step before (0.2 s) the car was at d = other_d_before and the ego at ego_d_before."""
+    cfg = default_config()
+    yaw = 0.15
+    shift = cfg.vehicle.cg_to_front - 0.5 * cfg.vehicle.length
+    pose = EgoPose(-shift * math.cos(yaw), 2.0 - shift * math.sin(yaw), yaw, 14.0)
+
+    def car(d):
+        return Neighbours(("car",), np.array([-2.0]), np.array([d]), np.zeros(1),
+                          np.array([10.0]), np.zeros(1), np.array([5.0]), np.array([1.8]),
+                          np.array([-2.0]), np.array([d]), np.array([0]))  # fmt: skip
+
+    tracker = controlled.CollisionTracker()
+    previous = (9.8, ego_d_before, car(other_d_before)) if before else None
+    controlled.check_contacts(10.0, pose, 0.0, 2.0, "change", car(0.4), cfg, tracker, previous)
+    assert [e["other"] for e in tracker.events] == ["car"]  # they touch
+    return tracker.events[0]["ego_at_fault"]
+
+
+def test_a_car_that_jumps_sideways_into_a_changing_ego_is_at_fault():
+    """SUMO's drivers change lanes in one step by default, and see a driven car in one
+    lane only: one jumped into the lane a changing ego was leaving (SUMO's ramp), onto
+    its rear corner. Counted as the ego's fault because the ego was changing lanes."""
+    assert not _side_by_side(other_d_before=-3.2, ego_d_before=1.55)
+
+
+def test_an_ego_that_changes_lanes_into_a_car_beside_it_is_at_fault():
+    assert _side_by_side(other_d_before=0.4, ego_d_before=2.4)  # the ego came right
+    assert _side_by_side(other_d_before=0.42, ego_d_before=2.0)  # neither: lateral noise
+    assert _side_by_side(other_d_before=-3.2, ego_d_before=1.55, before=False)

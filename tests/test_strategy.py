@@ -10,6 +10,7 @@ from sumo_apf.geometry.lanes import LaneLayout, LaneSection
 from sumo_apf.geometry.refline import ReferenceLine
 from sumo_apf.perception import EgoObservation, Neighbours
 from sumo_apf.planning.gdm import GdmPath
+from sumo_apf.planning.road_hazards import lane_end_walls
 from sumo_apf.planning.strategy import ApfPlanner
 
 V = 70 / 3.6
@@ -293,6 +294,18 @@ def test_a_forced_merge_is_given_up_only_while_the_ego_can_still_wait(speed, giv
     assert p.change.let_pass == (("fast",) if gives_up else ())
 
 
+def _merge_committed_near_the_end():
+    """Lane 0 ends at 300 m; a merge into lane 1 committed at 1.5 m/s from 285 m, too near
+    the end to give it up (``_can_wait``). (planner, layout, path, [m] where its footprint
+    enters lane 1)."""
+    lay = LaneLayout([LaneSection(0.0, (4.0, 4.0), route_ends=(300.0, np.inf))])
+    p = planner(lay)
+    s, v = 285.0, 1.5
+    p.plan(ego_at(s, 0.0, 0, v), lane_end_walls(LINE, lay, s, v, traffic(), p.cfg.road, 150.0))
+    path = p.change.path
+    return p, lay, path, s + p._entry(s, path, 1)
+
+
 def test_a_forced_merge_past_giving_up_waits_short_of_the_lane_for_a_fast_follower():
     """Lane 0 ends at 300 m; the ego merges at 1.5 m/s from 285 m, too near the end to give
     the merge up (``_can_wait``). Then a car at 26.7 m/s is beside it and one at 27.8 m/s
@@ -300,14 +313,8 @@ def test_a_forced_merge_past_giving_up_waits_short_of_the_lane_for_a_fast_follow
     lane until the second has passed, then goes on. Following the car beside it (the
     nearest ahead), it crept into the lane 1 m/s faster with the second still behind:
     a car at the end of SUMO's on-ramp was so run into by a truck at 19 m/s."""
-    from sumo_apf.planning.road_hazards import lane_end_walls
-
-    lay = LaneLayout([LaneSection(0.0, (4.0, 4.0), route_ends=(300.0, np.inf))])
-    p = planner(lay)
+    p, lay, path, entry = _merge_committed_near_the_end()
     s, v = 285.0, 1.5
-    p.plan(ego_at(s, 0.0, 0, v), lane_end_walls(LINE, lay, s, v, traffic(), p.cfg.road, 150.0))
-    path = p.change.path
-    entry = s + p._entry(s, path, 1)
     reached_before_it_passed = -np.inf
     for k in range(1, 101):  # 5 s: the ego drives its path at the planned speed
         t = 0.05 * k
@@ -323,6 +330,25 @@ def test_a_forced_merge_past_giving_up_waits_short_of_the_lane_for_a_fast_follow
             reached_before_it_passed = max(reached_before_it_passed, s)
     assert reached_before_it_passed < entry - 0.4
     assert s > entry - 1.0 and v > 2.0  # it has passed: the merge goes on
+
+
+@pytest.mark.parametrize("follower", [False, True])
+def test_a_forced_merge_crawling_up_to_its_entry_stops_for_a_follower_it_would_cut_off(
+    follower,
+):
+    """Lane 0 ends at 300 m; a merge committed at 285 m, too near the end to give it up.
+    The ego crawls at 0.3 m/s 0.3 m short of where its footprint enters the lane (nearer
+    than the margin its wait keeps). With a car 20 m behind at 11 m/s in the target lane
+    it stops short of the lane; with none it goes on. Going on, a merge at the end of
+    SUMO's on-ramp cut in 20 m ahead of a car at 11 m/s, which ran into it."""
+    p, lay, path, entry = _merge_committed_near_the_end()
+    s, v = entry - 0.3, 0.3
+    cars = traffic(("fast", s - 20.0, 4.0, 1, 11.0)) if follower else traffic()
+    ego = ego_at(s, float(np.interp(s, path.s, path.d)), 0, v)
+    ref = p.plan(ego, lane_end_walls(LINE, lay, s, v, cars, p.cfg.road, 150.0))
+    assert ref.mode == "change" and p.change.path is path
+    stops = ref.sample(entry)["speed"] < 0.05
+    assert stops == follower
 
 
 @pytest.mark.parametrize("reach, leads", [(0.5, True), (0.2, False)])

@@ -554,6 +554,9 @@ class ApfPlanner:
             leaders = [ld for ld in leaders if ld is not None]
             nearest = min(leaders, key=lambda ld: ld.gap) if leaders else None
             speed = self._follow_speed(ego, nearest)
+            hold = self._hold_at_entry(ego, traffic, change, speed)
+            if hold is not None:
+                speed = hold
         info = PlanInfo(speed.status, fallback=not speed.ok)
         return self._reference(
             ego, change.path, change.target_lane, speed, "change", change.target_id, info
@@ -571,6 +574,32 @@ class ApfPlanner:
         if not is_wall(change.target_id) or ego.lane != change.from_lane:
             return None
         enter = self._entry(ego.s, change.path, change.target_lane) - _ENTRY_MARGIN
+        return self._stop_within(ego, enter)
+
+    def _hold_at_entry(
+        self, ego: EgoObservation, traffic: Neighbours, change: _Change, go: SpeedPlan
+    ) -> SpeedPlan | None:
+        """A forced merge past giving up that can no longer wait ``_ENTRY_MARGIN`` short of
+        its entry (crawling up to it), whose plan ``go`` (following whoever is nearest
+        ahead) would put it ahead of a target-lane follower that cannot stay behind it:
+        stop short of the entry (halfway from the braking distance) if it still can; None
+        otherwise. Going on from 0.4 m short at 0.3 m/s, a merge at the end of SUMO's
+        on-ramp drove in 20 m ahead of a car at 11 m/s, which ran into it. (Held whatever
+        the followers, egos stood at lane ends for up to 35 s, across the line, where SUMO
+        sees them in one lane only, and were run into by their own lanes' cars.)"""
+        if not is_wall(change.target_id) or ego.lane != change.from_lane or not go.ok:
+            return None
+        sel, others = self._others_in(ego, traffic, change.target_lane, change.let_pass)
+        path, lane = change.path, change.target_lane
+        if self._followers_can_stay_behind(ego, traffic, sel, others.stay_behind, path, lane, go):
+            return None
+        entry = self._entry(ego.s, path, lane)
+        braking = ego.speed**2 / (2.0 * self.cfg.speed.lc_max_decel)
+        return self._stop_within(ego, 0.5 * (braking + entry)) if braking < entry else None
+
+    def _stop_within(self, ego: EgoObservation, enter: float) -> SpeedPlan | None:
+        """A plan that stops ``enter`` [m] ahead if the ego can, braking at
+        ``speed.lc_max_decel``; None otherwise."""
         if enter <= 0.0 or ego.speed**2 / (2.0 * self.cfg.speed.lc_max_decel) > enter:
             return None
         # the MPC keeps ds_s to its stop point: put that point ds_s past where to stop
