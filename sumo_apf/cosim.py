@@ -21,11 +21,12 @@ from sumo_apf import metrics
 from sumo_apf.config import SimConfig, default_config, periods_in_plant_steps
 from sumo_apf.controlled import PLANNERS, TRAFFIC_COLUMNS, TRAJECTORY_COLUMNS
 from sumo_apf.errors import InputError, SimulationError
-from sumo_apf.fleet import CAR_LIKE, Fleet, Selection
+from sumo_apf.fleet import Fleet, Selection
 from sumo_apf.outcome import FAILURE_ENDINGS
 from sumo_apf.recorder import prepare_out_dir, write_json
 from sumo_apf.run_summary import COMPLETE_ENDINGS, RUN_ENDINGS, one_named
 from sumo_apf.scenario import ObstacleSpec, SpeedScripts
+from sumo_apf.sumo.bridge import CAR_LIKE, ROAD_VEHICLES
 from sumo_apf.sumo.network import read_net
 from sumo_apf.sumo.session import SumoSession, read_sumocfg
 from sumo_apf.sumo.ssm import SSM_FILE, read_ssm, ssm_options
@@ -144,7 +145,7 @@ def _check_vtype(api, vtype: str, where) -> None:
     vclass = api.vehicletype.getVehicleClass(vtype)
     if vclass not in CAR_LIKE:
         raise InputError(f"{where}: vType '{vtype}' is of vClass '{vclass}', which the stack "
-                         "does not drive (road vehicles only: cars, vans, buses, trucks)")
+                         f"does not drive ({ROAD_VEHICLES})")
 
 
 def _await_first(api, fleet: Fleet, request: RunRequest, sumo_cfg, end, scripts) -> None:

@@ -49,13 +49,8 @@ from sumo_apf.controlled import (
 from sumo_apf.errors import InputError, SimulationError
 from sumo_apf.recorder import ParquetAppender, prepare_out_dir, write_json
 from sumo_apf.run_summary import fleet_summary
+from sumo_apf.sumo.bridge import CAR_LIKE
 from sumo_apf.sumo.network import read_net
-
-# SUMO vehicle classes a share or a vType selection may take over (a car's dynamics).
-CAR_LIKE = frozenset((
-    "passenger", "private", "taxi", "bus", "coach", "delivery", "truck", "trailer",
-    "evehicle", "emergency", "authority", "army", "vip", "hov", "custom1", "custom2",
-))  # fmt: skip
 
 
 @dataclass(frozen=True)

@@ -130,19 +130,24 @@ def test_an_ego_type_the_simulation_does_not_define_is_refused(tmp_path, capsys)
     assert not out.exists()
 
 
-def test_an_ego_type_of_a_class_the_stack_does_not_drive_is_refused(tmp_path, capsys):
+@pytest.mark.parametrize("select, says", [
+    (["--ego-type", "bike"], "vType 'bike' is of vClass 'bicycle'"),
+    (["--ego", "b0"], "ego 'b0' is of vClass 'bicycle'"),
+])  # fmt: skip
+def test_an_ego_of_a_class_the_stack_does_not_drive_is_refused(tmp_path, capsys, select, says):
     """A bicycle vType: a run would drive none of its vehicles (shares and vTypes take
-    road vehicles only), and exited 0 with nobody driven and no word."""
+    road vehicles only), and exited 0 with nobody driven and no word. A bicycle (6 m long,
+    past the wheelbase check) or a train named as the ego was driven as a car."""
     (tmp_path / "r.rou.xml").write_text(
-        '<routes><vType id="bike" vClass="bicycle"/>'
+        '<routes><vType id="bike" vClass="bicycle" length="6"/>'
         '<route id="r" edges="' + _route_of(NETWORKS / "curve.rou.xml") + '"/>'
         '<vehicle id="b0" type="bike" route="r" depart="0"/></routes>')  # fmt: skip
     cfg = tmp_path / "c.sumocfg"
     cfg.write_text(f'<configuration><input><net-file value="{NETWORKS / "curve.net.xml"}"/>'
                    '<route-files value="r.rou.xml"/></input></configuration>')  # fmt: skip
     out = tmp_path / "o"
-    refused(capsys, ["run", cfg, "--ego-type", "bike", "--end", "5", "--out", out],
-            "vType 'bike' is of vClass 'bicycle'", "road vehicles only")  # fmt: skip
+    refused(capsys, ["run", cfg, *select, "--end", "5", "--out", out], says,
+            "road vehicles only")  # fmt: skip
     assert not out.exists()
 
 

@@ -72,11 +72,23 @@ class SumoVType:
         }  # fmt: skip
 
 
+# SUMO vehicle classes the stack drives (a car's dynamics): no rail, two-wheelers, ships
+CAR_LIKE = frozenset((
+    "passenger", "private", "taxi", "bus", "coach", "delivery", "truck", "trailer",
+    "evehicle", "emergency", "authority", "army", "vip", "hov", "custom1", "custom2",
+))  # fmt: skip
+ROAD_VEHICLES = "road vehicles only: cars, vans, buses, trucks"
+
+
 def sized_like(vehicle: VehicleParams, vtype: SumoVType, ego_id: str) -> VehicleParams:
     """The configured plant with the SUMO vehicle's length and width (the ego is the
     vehicle SUMO's traffic sees). The body's change of length is shared between the two
     overhangs (the axles stay where the plant has them, centred in a longer or shorter
-    body); a body too short for the wheelbase is refused."""
+    body); a body too short for the wheelbase is refused, and so is a vehicle of a class
+    the stack does not drive (a train driven so ran along its rails as a car)."""
+    if vtype.vclass not in CAR_LIKE:
+        raise InputError(f"ego '{ego_id}' is of vClass '{vtype.vclass}', which the stack "
+                         f"does not drive ({ROAD_VEHICLES})")  # fmt: skip
     wheelbase = vehicle.lf + vehicle.lr
     if vtype.length <= wheelbase:
         raise InputError(
