@@ -193,7 +193,8 @@ class ControlledVehicle:
         vtype = bridge.ego_vtype()
         cfg = dataclasses.replace(cfg, vehicle=sized_like(cfg.vehicle, vtype, vid))
         bridge.vehicle = cfg.vehicle
-        full_route = tuple(api.vehicle.getRoute(vid))
+        self._route = full_route = bridge.pin_route()  # SUMO's route for it, as it should be
+        self.reroutes: list[dict] = []  # SUMO's changes of it, undone
         edges, self.turns_back_at = before_u_turn(setup.net, full_route)
         self.turn_to = full_route[len(edges)] if self.turns_back_at else ""
         self._check_route_ahead(setup.where, cfg, edges[-1])
@@ -307,6 +308,8 @@ class ControlledVehicle:
         clock.start()
         self.ego.observe(self.bridge, t)
         self.pose = pose = self.ego.pose
+        if self.bridge.rerouted(self._route):
+            self._undo_reroute(t)
         clock.lap("sumo_io")
         before, d_before, t_before = self.traffic, self.d, self._t_observed
         self._t_observed = t
@@ -362,6 +365,16 @@ class ControlledVehicle:
         st = plant.state
         return off_road, half_lane, st.yaw_rate, st.slip_angle, st.speed
 
+    def _undo_reroute(self, t: float) -> None:
+        """Put back the route the vehicle drives where SUMO changed it (logged once)."""
+        if not self.reroutes or self.reroutes[-1]["restored"]:
+            route = self.api.vehicle.getRoute(self.vid)
+            self.reroutes.append({"t": t, "sumo_route": list(route), "restored": False})
+        restored = self.bridge.restore_route(self._route)
+        if restored is not None:
+            self._route = restored
+            self.reroutes[-1]["restored"] = True
+
     def release(self, ended_by: str, present: bool) -> None:
         """Give a vehicle still in the simulation back to SUMO: its own speed and lane
         choice from here on. One that left the road or lost control is removed (a wreck
@@ -414,6 +427,8 @@ class ControlledVehicle:
             "collision_events": self.contacts.events,
             "sumo_collisions": len(self.sumo_contacts.events),
             "sumo_collision_events": self.sumo_contacts.events,
+            "reroutes_undone": len(self.reroutes),
+            "reroute_events": self.reroutes,
             "removed_vehicles": len(self.removed),
             "removed_vehicle_events": self.removed,
             "solver_failures": int(self.ego.failures),

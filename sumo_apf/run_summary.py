@@ -87,7 +87,7 @@ def _single(fleet) -> bool:
 _SUMMED = ("tet_s", "tit_s2", "distance_m", "lane_changes", "solver_failures",
            "planner_fallbacks", "safety_row_relaxed", "emergency_brakings",
            "red_lights_passed", "signals_passed", "junction_conflicts",
-           "lane_change_episodes")  # fmt: skip
+           "lane_change_episodes", "reroutes_undone")  # fmt: skip
 _REAL_SUMS = ("tet_s", "tit_s2", "distance_m")
 _MINIMA = ("min_ttc_s", "min_ttc_2d_s", "min_thw_s", "min_gap_m")
 _MAXIMA = ("max_drac_mps2", "peak_lat_accel_mps2", "peak_long_jerk_mps3",

@@ -29,6 +29,7 @@ from sumo_apf.perception import Detections
 # lanes of the edge it already chose as nearest, never on a junction's internal lane.
 KEEP_ROUTE_NEAREST_LANE = 1
 KEEP_ROUTE_EXACT = 1 | 2
+_REROUTING_PERIOD = "device.rerouting.period"
 
 
 def nav_angle_to_yaw(angle_deg):
@@ -112,6 +113,7 @@ class SumoBridge:
         self.ego_id = ego_id
         self.vehicle = vehicle
         self.perception_range = perception_range
+        self._rerouting_period: str | None = None  # the device's, while switched off
         tc = api.constants
         self._vars = (
             tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION,
@@ -170,12 +172,40 @@ class SumoBridge:
         veh.setWidth(self.ego_id, self.vehicle.width)
 
     def give_back(self) -> None:
-        """SUMO drives the vehicle again: its default speed and lane-change modes and its
-        own car-following speed (the size we gave it stays)."""
+        """SUMO drives the vehicle again: its default speed and lane-change modes, its
+        own car-following speed and its rerouting (the size we gave it stays)."""
         veh = self.api.vehicle
         veh.setSpeedMode(self.ego_id, 31)
         veh.setLaneChangeMode(self.ego_id, 1621)
         veh.setSpeed(self.ego_id, -1.0)
+        if self._rerouting_period is not None:
+            veh.setParameter(self.ego_id, _REROUTING_PERIOD, self._rerouting_period)
+
+    def pin_route(self) -> tuple[str, ...]:
+        """The ego's route now, with its rerouting device's periodic rerouting switched
+        off: the run drives the route it took over (its geometry is built once)."""
+        veh = self.api.vehicle
+        if veh.getParameter(self.ego_id, "has.rerouting.device") == "true":
+            self._rerouting_period = veh.getParameter(self.ego_id, _REROUTING_PERIOD)
+            veh.setParameter(self.ego_id, _REROUTING_PERIOD, "0")
+        return tuple(veh.getRoute(self.ego_id))
+
+    def rerouted(self, route: tuple[str, ...]) -> bool:
+        """Whether SUMO's route for the ego is no longer ``route`` (a rerouter, a taxi
+        dispatch: then SUMO had the ego's junction links, and so the drivers that give
+        way to it, on another route than the one it drives)."""
+        return self.api.vehicle.getRoute(self.ego_id) != route
+
+    def restore_route(self, route: tuple[str, ...]) -> tuple[str, ...] | None:
+        """Give SUMO ``route`` back from the ego's edge on: SUMO's route then (the edges
+        passed stay in it), None while the ego is on an edge off it (inside a junction:
+        try again next step)."""
+        veh = self.api.vehicle
+        edge = veh.getRoadID(self.ego_id)
+        if edge not in route:
+            return None
+        veh.setRoute(self.ego_id, route[route.index(edge):])
+        return tuple(veh.getRoute(self.ego_id))
 
     def ego_pose(self) -> EgoPose:
         """The ego as SUMO placed it (used once, at departure)."""
