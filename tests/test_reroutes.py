@@ -11,10 +11,10 @@ from sumo_apf.cosim import RunRequest, run
 pytestmark = pytest.mark.sumo
 
 
-def _grid_run(tmp_path):
-    """A 3x3 netgenerate grid; the ego goes A0 -> A2 (north along the west side), with a
-    rerouter on its second edge that sends every vehicle to C2 instead, and a rerouting
-    device that re-plans its route every 2 s."""
+def _grid_run(tmp_path, route: str, destination: str):
+    """A 3x3 netgenerate grid; the ego drives ``route`` from A0 north, with a rerouter on
+    its second edge, A1A2, that sends every vehicle to the edge ``destination`` instead,
+    and a rerouting device that re-plans its route every 2 s."""
     import sumolib
 
     net = tmp_path / "g.net.xml"
@@ -23,10 +23,10 @@ def _grid_run(tmp_path):
                     "-o", str(net)], check=True, capture_output=True)  # fmt: skip
     (tmp_path / "r.rou.xml").write_text(
         '<routes><vehicle id="ego" depart="0" departSpeed="10">'
-        '<route edges="A0A1 A1A2"/></vehicle></routes>')  # fmt: skip
+        f'<route edges="{route}"/></vehicle></routes>')  # fmt: skip
     (tmp_path / "rr.add.xml").write_text(
         '<additional><rerouter id="rr" edges="A1A2"><interval begin="0" end="1000">'
-        '<destProbReroute id="B2C2"/></interval></rerouter></additional>')  # fmt: skip
+        f'<destProbReroute id="{destination}"/></interval></rerouter></additional>')  # fmt: skip
     cfg = tmp_path / "c.sumocfg"
     cfg.write_text(
         '<configuration><input><net-file value="g.net.xml"/><route-files value="r.rou.xml"/>'
@@ -37,13 +37,22 @@ def _grid_run(tmp_path):
 
 
 def test_a_rerouted_ego_keeps_the_route_it_drives(tmp_path):
-    summary = _grid_run(tmp_path)
-    assert summary["route_edges"] == ["A0A1", "A1A2"]
+    """A0 -> A2 -> C2, sent to C1 on A1A2 (SUMO's way: A2 -> B2 -> B1 -> C1)."""
+    summary = _grid_run(tmp_path, "A0A1 A1A2 A2B2 B2C2", "B1C1")
+    assert summary["route_edges"] == ["A0A1", "A1A2", "A2B2", "B2C2"]
     assert summary["status"] == "complete" and summary["route_completed"]
     # the rerouter's change (on entering A1A2), put back the same step
     assert summary["reroutes_undone"] == 1
     event = summary["reroute_events"][0]
-    assert event["sumo_route"][-1] == "B2C2" and event["restored"]
+    assert event["sumo_route"][-2:] == ["B2B1", "B1C1"] and event["restored"]
+
+
+def test_a_route_sumo_only_extends_is_the_same_route(tmp_path):
+    """Racing's rerouters send cars round again at the end of their route: nothing the
+    ego drives changes, nothing is undone."""
+    summary = _grid_run(tmp_path, "A0A1 A1A2", "B2C2")
+    assert summary["status"] == "complete" and summary["route_completed"]
+    assert summary["reroutes_undone"] == 0
 
 
 class _FakeVehicle:

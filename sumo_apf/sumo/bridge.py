@@ -191,10 +191,11 @@ class SumoBridge:
         return tuple(veh.getRoute(self.ego_id))
 
     def rerouted(self, route: tuple[str, ...]) -> bool:
-        """Whether SUMO's route for the ego is no longer ``route`` (a rerouter, a taxi
-        dispatch: then SUMO had the ego's junction links, and so the drivers that give
-        way to it, on another route than the one it drives)."""
-        return self.api.vehicle.getRoute(self.ego_id) != route
+        """Whether SUMO's route for the ego no longer begins with ``route`` (a rerouter,
+        a taxi dispatch: then SUMO had the ego's junction links, and so the drivers that
+        give way to it, on another route than the one it drives). One that only goes on
+        past its end (racing's rerouters send cars round again) is the same route."""
+        return self.api.vehicle.getRoute(self.ego_id)[: len(route)] != route
 
     def restore_route(self, route: tuple[str, ...]) -> tuple[str, ...] | None:
         """Give SUMO ``route`` back from the ego's edge on: SUMO's route then (the edges
