@@ -75,6 +75,10 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
     periods_in_plant_steps(cfg.timing, sumo_cfg.step_length)  # refused before SUMO starts
     net = read_net(sumo_cfg.net_file)
     end = request.end if request.end is not None else sumo_cfg.end
+    if end is not None and end <= sumo_cfg.begin:
+        what = "--end" if request.end is not None else "its end time"
+        raise InputError(f"{request.sumocfg}: {what} {end:g} s is not after its begin time "
+                         f"{sumo_cfg.begin:g} s (times are SUMO's clock, not durations)")
     prepare_out_dir(request.out_dir)
     options = tripinfo_options(request.out_dir)
     if request.ssm:

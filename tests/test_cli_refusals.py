@@ -151,6 +151,21 @@ def test_an_ego_of_a_class_the_stack_does_not_drive_is_refused(tmp_path, capsys,
     assert not out.exists()
 
 
+@pytest.mark.parametrize("end, says", [("100", "--end 100 s"), (None, "its end time 3500 s")])
+def test_an_end_before_the_configurations_begin_is_refused(tmp_path, capsys, end, says):
+    """A configuration that begins at 3600 s (a time of day, as OpenStreetMap studies
+    do): ``--end 100`` read as a duration had run SUMO not at all and said the ego
+    'never departed'."""
+    cfg = tmp_path / "c.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{NETWORKS / "curve.net.xml"}"/>'
+                   f'<route-files value="{NETWORKS / "curve.rou.xml"}"/></input><time>'
+                   '<begin value="3600"/><end value="3500"/></time></configuration>')  # fmt: skip
+    out = tmp_path / "o"
+    argv = ["run", cfg, "--out", out] + (["--end", end] if end else [])
+    refused(capsys, argv, says, "is not after its begin time 3600 s")
+    assert not out.exists()
+
+
 def _route_of(routes: Path) -> str:
     import xml.etree.ElementTree as ET
 
