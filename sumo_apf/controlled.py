@@ -524,8 +524,11 @@ def _moved_into(before: tuple | None, traffic, i: int, t: float, d: float) -> bo
     if t0 is None or not t > t0 or vid not in previous.ids:
         return False
     dt = t - t0
-    other_rate = (traffic.d[i] - previous.d[previous.ids.index(vid)]) / dt
-    side = math.copysign(1.0, traffic.d[i] - d)  # where the other is, across the road
+    other_d0 = previous.d[previous.ids.index(vid)]
+    other_rate = (traffic.d[i] - other_d0) / dt
+    # the side it came from (at 1 s steps a car turning across the ego's lane was on its
+    # left a step before and already on its right at the contact)
+    side = math.copysign(1.0, (other_d0 - d0) or (traffic.d[i] - d))
     return -side * other_rate > max(side * (d - d0) / dt, 0.0) + _LATERAL_NOISE
 
 

@@ -69,3 +69,10 @@ def test_an_ego_that_changes_lanes_into_a_car_beside_it_is_at_fault():
     assert _side_by_side(other_d_before=0.4, ego_d_before=2.4)  # the ego came right
     assert _side_by_side(other_d_before=0.42, ego_d_before=2.0)  # neither: lateral noise
     assert _side_by_side(other_d_before=-3.2, ego_d_before=1.55, before=False)
+
+
+def test_a_car_that_crossed_the_egos_line_within_the_step_came_from_where_it_was():
+    """At SUMO steps of 1 s a car turning left across the ego's lane was 1.7 m on the
+    ego's left a step before and 2.5 m on its right at the contact: it came from the
+    left, into the ego (the side at the contact alone read it as moving away)."""
+    assert not _side_by_side(other_d_before=5.5, ego_d_before=2.0)
