@@ -68,6 +68,7 @@ PLANNERS = {"apf": ApfPlanner, "standard": StandardPlanner, "lane-keep": LaneKee
 _REAR_END_OFFSET = 1.5  # [m] a contact from behind within this lateral offset is a rear-end
 # [m/s] lateral speeds within this of each other: neither moved into the other more
 _LATERAL_NOISE = 0.1
+_SAME_WAY = math.cos(math.radians(45.0))  # headings within 45 degrees: one follows the other
 # [m] shortest route ahead of the vehicle at take-over that is driven: below it a run has
 # a handful of ticks (and a route under ~11 m cannot even be fitted with a spline).
 _MIN_ROUTE_AHEAD = 20.0
@@ -325,7 +326,7 @@ class ControlledVehicle:
         self._log_traffic(t)
         clock.lap("logging")
         check_contacts(t, pose, s, d, self.ego.mode, self.traffic, self.cfg, self.contacts,
-                       (t_before, d_before, before))  # fmt: skip
+                       (t_before, d_before, before), self.ego.target_lane)  # fmt: skip
         self.sumo_contacts.update(t, {
             _other(c, self.vid): {"type": c.type} for c in step.collisions
             if self.vid in (c.collider, c.victim)
@@ -478,16 +479,21 @@ def _max_abs(values: np.ndarray) -> float:
 
 
 def check_contacts(t, pose, s, d, mode, traffic, cfg: SimConfig, tracker: CollisionTracker,
-                   before: tuple | None = None) -> None:  # fmt: skip
+                   before: tuple | None = None, target_lane: int = -1) -> None:  # fmt: skip
     """Our own footprint check of the vehicle against every perceived one.
 
-    A contact counts as caused by the other vehicle (``ego_at_fault`` false) when it
-    came from behind in the ego's lane while the ego was not changing lane, or when the
-    other moved sideways into the ego: its lateral speed towards the ego, over the last
-    step, more than the ego's towards it (by ``_LATERAL_NOISE``). ``before``: (t [s],
-    d [m], traffic) of the step before, for those speeds (None: not used). SUMO's drivers
-    change lanes in one step by default, and see a driven car in one lane only: one
-    jumped into the lane a changing ego was leaving, onto its rear corner.
+    A contact counts as caused by the other vehicle (``ego_at_fault`` false) when
+    - it came from behind (in line, or with its centre behind the ego's rear, headed
+      the same way) while the ego kept its lane, or while the ego changed out of the
+      other's lane (``target_lane``: the lane a change heads for; -1, not known, counts
+      as into it). SUMO's drivers see a
+      driven car in one lane only: one drove into the rear of an ego pulling out of its
+      turn lane, as soon as SUMO counted the ego in the lane it pulled into;
+    - or the other moved sideways into the ego: its lateral speed towards the ego, over
+      the last step, more than the ego's towards it (by ``_LATERAL_NOISE``). ``before``:
+      (t [s], d [m], traffic) of the step before, for those speeds (None: not used).
+      SUMO's drivers change lanes in one step by default: one jumped into the lane a
+      changing ego was leaving, onto its rear corner.
     """
     v = cfg.vehicle
     shift = v.cg_to_front - 0.5 * v.length  # CG -> footprint centre, along the heading
@@ -504,8 +510,11 @@ def check_contacts(t, pose, s, d, mode, traffic, cfg: SimConfig, tracker: Collis
     for i in hit:
         rel = np.array([math.cos(pose.yaw), math.sin(pose.yaw)]) * pose.speed
         rel -= np.array([math.cos(traffic.yaw[i]), math.sin(traffic.yaw[i])]) * traffic.speed[i]
-        from_behind = traffic.s[i] < s and abs(traffic.d[i] - d) < _REAR_END_OFFSET
-        rear_ended = from_behind and mode != "change"
+        in_line = abs(traffic.d[i] - d) < _REAR_END_OFFSET
+        same_way = math.cos(traffic.yaw[i] - pose.yaw) > _SAME_WAY
+        behind = traffic.s[i] < s and (in_line or (same_way and traffic.s[i] < s - 0.5 * v.length))
+        leaving = mode == "change" and 0 <= target_lane != traffic.lane[i]  # its lane, not ours
+        rear_ended = behind and (mode != "change" or leaving)
         touching[traffic.ids[i]] = {
             "relative_speed_mps": float(np.hypot(*rel)),
             "ego_mode": mode,

@@ -150,6 +150,11 @@ class PlannedEgo:
         return self.ref.mode if self.ref is not None else "keep"
 
     @property
+    def target_lane(self) -> int:
+        """The lane the plan's change heads for; -1 when not changing."""
+        return self.ref.target_lane if self.ref is not None else -1
+
+    @property
     def failures(self) -> int:
         return self.tracker.failures
 
@@ -265,6 +270,7 @@ _NAN_CONTROL = dict.fromkeys(
 class SumoEgo:
     failures = 0
     mode = "sumo"
+    target_lane = -1
 
     def __init__(
         self,

@@ -76,3 +76,30 @@ def test_a_car_that_crossed_the_egos_line_within_the_step_came_from_where_it_was
     ego's left a step before and 2.5 m on its right at the contact: it came from the
     left, into the ego (the side at the contact alone read it as moving away)."""
     assert not _side_by_side(other_d_before=5.5, ego_d_before=2.0)
+
+
+def _from_behind(other_lane: int, target_lane: int, mode: str = "change"):
+    """A car 6 m behind the ego's centre in lane ``other_lane``, headed the same way, its
+    front on the rear corner of an ego pulling out towards ``target_lane`` at 0.3 rad."""
+    cfg = default_config()
+    yaw = -0.3
+    shift = cfg.vehicle.cg_to_front - 0.5 * cfg.vehicle.length
+    pose = EgoPose(-shift * math.cos(yaw), 1.0 - shift * math.sin(yaw), yaw, 2.0)
+    car = Neighbours(("car",), np.array([-4.2]), np.array([2.6]), np.zeros(1),
+                     np.array([4.0]), np.zeros(1), np.array([5.0]), np.array([1.8]),
+                     np.array([-4.2]), np.array([2.6]), np.array([other_lane]))  # fmt: skip
+    tracker = controlled.CollisionTracker()
+    controlled.check_contacts(10.0, pose, 0.0, 1.0, mode, car, cfg, tracker, None, target_lane)
+    assert [e["other"] for e in tracker.events] == ["car"]  # they touch
+    return tracker.events[0]["ego_at_fault"]
+
+
+def test_a_car_that_runs_into_an_ego_pulling_out_of_its_lane_is_at_fault():
+    """SUMO's drivers see a driven car in one lane only: one drove into the rear of an
+    ego pulling out of its turn lane (lane 1, to lane 0) once SUMO counted the ego in
+    lane 0 (sumolib's RiLSA example 1, 1 s steps). Pulling into the car's lane, the ego
+    cut in: its fault, as is a change whose target lane is not known."""
+    assert not _from_behind(other_lane=1, target_lane=0)
+    assert _from_behind(other_lane=0, target_lane=0)
+    assert _from_behind(other_lane=1, target_lane=-1)
+    assert not _from_behind(other_lane=1, target_lane=-1, mode="keep")
