@@ -194,7 +194,7 @@ class ControlledVehicle:
         vtype = bridge.ego_vtype()
         cfg = dataclasses.replace(cfg, vehicle=sized_like(cfg.vehicle, vtype, vid))
         bridge.vehicle = cfg.vehicle
-        self._route = full_route = bridge.pin_route()  # SUMO's route for it, as it should be
+        self._route = full_route = tuple(api.vehicle.getRoute(vid))  # SUMO's, as it should be
         self.reroutes: list[dict] = []  # SUMO's changes of it, undone
         edges, self.turns_back_at = before_u_turn(setup.net, full_route)
         self.turn_to = full_route[len(edges)] if self.turns_back_at else ""
@@ -257,6 +257,7 @@ class ControlledVehicle:
         self.yields = self._yields(det, pose.speed)
         self.passed = SignalPasses()
         self.sensing = make_perception(cfg, perception_seed, line, layout)  # None: truth
+        bridge.pin_route()  # last: a vehicle refused above is SUMO's as it was
 
     def _yields(self, det, speed: float) -> tuple:
         """The links ahead where the ego must give way now (``sumo/junctions.py``)."""
@@ -312,9 +313,9 @@ class ControlledVehicle:
         if self.bridge.rerouted(self._route):
             self._undo_reroute(t)
         clock.lap("sumo_io")
-        before, d_before, t_before = self.traffic, self.d, self._t_observed
+        before = (self._t_observed, self.s, self.d, self.traffic)  # for the contact check
         self._t_observed = t
-        perceived = before.ids
+        perceived = self.traffic.ids
         route = self.route
         self.s, self.d = s, d = self.frenet(pose.x, pose.y)
         det = self.bridge.detections()
@@ -326,7 +327,7 @@ class ControlledVehicle:
         self._log_traffic(t)
         clock.lap("logging")
         check_contacts(t, pose, s, d, self.ego.mode, self.traffic, self.cfg, self.contacts,
-                       (t_before, d_before, before), self.ego.target_lane)  # fmt: skip
+                       before, self.ego.target_lane)  # fmt: skip
         self.sumo_contacts.update(t, {
             _other(c, self.vid): {"type": c.type} for c in step.collisions
             if self.vid in (c.collider, c.victim)
@@ -380,6 +381,8 @@ class ControlledVehicle:
         """Give a vehicle still in the simulation back to SUMO: its own speed and lane
         choice from here on. One that left the road or lost control is removed (a wreck
         SUMO cannot drive on from); a stuck one is given back."""
+        if present:
+            self.bridge.unpin_route()
         if not present or self.ego.mode == "sumo":
             return
         self.bridge.unsubscribe()
@@ -489,9 +492,11 @@ def check_contacts(t, pose, s, d, mode, traffic, cfg: SimConfig, tracker: Collis
       as into it). SUMO's drivers see a
       driven car in one lane only: one drove into the rear of an ego pulling out of its
       turn lane, as soon as SUMO counted the ego in the lane it pulled into;
-    - or the other moved sideways into the ego: its lateral speed towards the ego, over
-      the last step, more than the ego's towards it (by ``_LATERAL_NOISE``). ``before``:
-      (t [s], d [m], traffic) of the step before, for those speeds (None: not used).
+    - or the other, headed the same way on the ego's road and beside it the step before,
+      moved sideways into the ego: its lateral speed towards the ego, over that step,
+      more than the ego's towards it (by ``_LATERAL_NOISE``). ``before``: (t [s], s [m],
+      d [m], traffic) of the step before (None: not used). Crossing traffic is the
+      ego's fault (who had the right of way is not known here).
       SUMO's drivers change lanes in one step by default: one jumped into the lane a
       changing ego was leaving, onto its rear corner.
     """
@@ -510,34 +515,43 @@ def check_contacts(t, pose, s, d, mode, traffic, cfg: SimConfig, tracker: Collis
     for i in hit:
         rel = np.array([math.cos(pose.yaw), math.sin(pose.yaw)]) * pose.speed
         rel -= np.array([math.cos(traffic.yaw[i]), math.sin(traffic.yaw[i])]) * traffic.speed[i]
-        in_line = abs(traffic.d[i] - d) < _REAR_END_OFFSET
         same_way = math.cos(traffic.yaw[i] - pose.yaw) > _SAME_WAY
-        behind = traffic.s[i] < s and (in_line or (same_way and traffic.s[i] < s - 0.5 * v.length))
-        leaving = mode == "change" and 0 <= target_lane != traffic.lane[i]  # its lane, not ours
-        rear_ended = behind and (mode != "change" or leaving)
+        from_behind = traffic.s[i] < s and abs(traffic.d[i] - d) < _REAR_END_OFFSET
+        # changing out of the lane of a car that follows in it (on the ego's road), its
+        # centre behind the ego's rear bumper
+        leaving = (mode == "change" and 0 <= target_lane != traffic.lane[i] >= 0 and same_way
+                   and traffic.s[i] < s - v.cg_to_rear)  # fmt: skip
+        rear_ended = (from_behind and mode != "change") or leaving
+        beside = same_way and _moved_into(before, traffic, i, t, s, d, v.length)
         touching[traffic.ids[i]] = {
             "relative_speed_mps": float(np.hypot(*rel)),
             "ego_mode": mode,
-            "ego_at_fault": not (rear_ended or _moved_into(before, traffic, i, t, d)),
+            "ego_at_fault": not (rear_ended or beside),
         }
     tracker.update(t, touching)
 
 
-def _moved_into(before: tuple | None, traffic, i: int, t: float, d: float) -> bool:
-    """Whether traffic vehicle i came sideways towards the ego (at d [m], time t [s])
-    faster than the ego went towards it, over the step since ``before`` (t, d, traffic)."""
+def _moved_into(before: tuple | None, traffic, i: int, t: float, s: float, d: float,
+                length: float) -> bool:  # fmt: skip
+    """Whether traffic vehicle i, on the ego's road and beside it (overlapping along s)
+    the step before (``before``: t, s, d, traffic then), came sideways towards the ego (at
+    s, d [m], time t [s]) faster than the ego went towards it. Not for a car joining
+    from another road (its d is where it will be) nor one ahead or behind (a rear-end:
+    which side it came from is then a matter of centimetres)."""
     if before is None:
         return False
-    t0, d0, previous = before
+    t0, s0, d0, previous = before
     vid = traffic.ids[i]
-    if t0 is None or not t > t0 or vid not in previous.ids:
+    if t0 is None or not t > t0 or vid not in previous.ids or traffic.lane[i] < 0:
+        return False
+    j = previous.ids.index(vid)
+    if previous.lane[j] < 0 or previous.entering[j] or traffic.entering[i]:
+        return False
+    if abs(previous.s[j] - s0) >= 0.5 * (length + previous.length[j]):
         return False
     dt = t - t0
-    other_d0 = previous.d[previous.ids.index(vid)]
-    other_rate = (traffic.d[i] - other_d0) / dt
-    # the side it came from (at 1 s steps a car turning across the ego's lane was on its
-    # left a step before and already on its right at the contact)
-    side = math.copysign(1.0, (other_d0 - d0) or (traffic.d[i] - d))
+    other_rate = (traffic.d[i] - previous.d[j]) / dt
+    side = math.copysign(1.0, (previous.d[j] - d0) or (traffic.d[i] - d))  # where it came from
     return -side * other_rate > max(side * (d - d0) / dt, 0.0) + _LATERAL_NOISE
 
 

@@ -76,9 +76,8 @@ def run(request: RunRequest, progress: ProgressFn | None = None) -> dict:
     net = read_net(sumo_cfg.net_file)
     end = request.end if request.end is not None else sumo_cfg.end
     if end is not None and end <= sumo_cfg.begin:
-        what = "--end" if request.end is not None else "its end time"
-        raise InputError(f"{request.sumocfg}: {what} {end:g} s is not after its begin time "
-                         f"{sumo_cfg.begin:g} s (times are SUMO's clock, not durations)")
+        raise InputError(f"{request.sumocfg}: end time {end:g} s is not after the begin time "
+                         f"{sumo_cfg.begin:g} s (times on SUMO's clock, not durations)")
     prepare_out_dir(request.out_dir)
     options = tripinfo_options(request.out_dir)
     if request.ssm:

@@ -151,7 +151,7 @@ def test_an_ego_of_a_class_the_stack_does_not_drive_is_refused(tmp_path, capsys,
     assert not out.exists()
 
 
-@pytest.mark.parametrize("end, says", [("100", "--end 100 s"), (None, "its end time 3500 s")])
+@pytest.mark.parametrize("end, says", [("100", "end time 100 s"), (None, "end time 3500 s")])
 def test_an_end_before_the_configurations_begin_is_refused(tmp_path, capsys, end, says):
     """A configuration that begins at 3600 s (a time of day, as OpenStreetMap studies
     do): ``--end 100`` read as a duration had run SUMO not at all and said the ego
@@ -162,7 +162,7 @@ def test_an_end_before_the_configurations_begin_is_refused(tmp_path, capsys, end
                    '<begin value="3600"/><end value="3500"/></time></configuration>')  # fmt: skip
     out = tmp_path / "o"
     argv = ["run", cfg, "--out", out] + (["--end", end] if end else [])
-    refused(capsys, argv, says, "is not after its begin time 3600 s")
+    refused(capsys, argv, says, "is not after the begin time 3600 s")
     assert not out.exists()
 
 
@@ -388,3 +388,15 @@ def test_help_and_early_refusals_answer_before_numpy_loads(tmp_path, argv):
     out = subprocess.run([sys.executable, "-c", probe, *argv], capture_output=True, text=True,
                          cwd=tmp_path, check=False).stdout  # fmt: skip
     assert out.strip().endswith("HEAVY [] CODE " + ("0" if argv == ["--help"] else "2")), out
+
+
+def test_a_configurations_end_of_minus_one_is_no_end(tmp_path):
+    """SUMO's ``<end value="-1"/>`` means no end: read as a time, every run would be
+    refused (or, before the check, ended at once)."""
+    from sumo_apf.sumo.session import read_sumocfg
+
+    cfg = tmp_path / "c.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{NETWORKS / "curve.net.xml"}"/>'
+                   f'<route-files value="{NETWORKS / "curve.rou.xml"}"/></input><time>'
+                   '<end value="-1"/></time></configuration>')  # fmt: skip
+    assert read_sumocfg(cfg).end is None

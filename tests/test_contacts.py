@@ -37,23 +37,26 @@ def test_broad_phase_gives_the_footprint_tests_contacts(seed):
     assert {e["other"] for e in tracker.events} == want
 
 
-def _side_by_side(other_d_before: float, ego_d_before: float, before: bool = True):
+def _side_by_side(other_d_before: float, ego_d_before: float, before: bool = True,
+                  other_yaw: float = 0.0, other_lane: int = 0, other_s_before: float = -2.0):
     """A contact on a straight road along x (s = x, d = y): the ego's footprint centred
-    at (0, 2), heading 0.15 rad to the left, its rear corner on a car at (-2, 0.4). The
-    step before (0.2 s) the car was at d = other_d_before and the ego at ego_d_before."""
+    at (0, 2), heading 0.15 rad to the left, its rear corner on a car at (-2, 0.4) in
+    lane ``other_lane`` headed ``other_yaw``. The step before (0.2 s) the car was at
+    (other_s_before, other_d_before) and the ego at (0, ego_d_before)."""
     cfg = default_config()
     yaw = 0.15
     shift = cfg.vehicle.cg_to_front - 0.5 * cfg.vehicle.length
     pose = EgoPose(-shift * math.cos(yaw), 2.0 - shift * math.sin(yaw), yaw, 14.0)
 
-    def car(d):
-        return Neighbours(("car",), np.array([-2.0]), np.array([d]), np.zeros(1),
+    def car(s, d):
+        return Neighbours(("car",), np.array([s]), np.array([d]), np.array([other_yaw]),
                           np.array([10.0]), np.zeros(1), np.array([5.0]), np.array([1.8]),
-                          np.array([-2.0]), np.array([d]), np.array([0]))  # fmt: skip
+                          np.array([s]), np.array([d]), np.array([other_lane]))  # fmt: skip
 
     tracker = controlled.CollisionTracker()
-    previous = (9.8, ego_d_before, car(other_d_before)) if before else None
-    controlled.check_contacts(10.0, pose, 0.0, 2.0, "change", car(0.4), cfg, tracker, previous)
+    previous = (9.8, 0.0, ego_d_before, car(other_s_before, other_d_before)) if before else None
+    controlled.check_contacts(10.0, pose, 0.0, 2.0, "change", car(-2.0, 0.4), cfg, tracker,
+                              previous)  # fmt: skip
     assert [e["other"] for e in tracker.events] == ["car"]  # they touch
     return tracker.events[0]["ego_at_fault"]
 
@@ -67,15 +70,24 @@ def test_a_car_that_jumps_sideways_into_a_changing_ego_is_at_fault():
 
 def test_an_ego_that_changes_lanes_into_a_car_beside_it_is_at_fault():
     assert _side_by_side(other_d_before=0.4, ego_d_before=2.4)  # the ego came right
-    assert _side_by_side(other_d_before=0.42, ego_d_before=2.0)  # neither: lateral noise
+    assert _side_by_side(other_d_before=0.41, ego_d_before=2.0)  # neither: lateral noise
     assert _side_by_side(other_d_before=-3.2, ego_d_before=1.55, before=False)
 
 
 def test_a_car_that_crossed_the_egos_line_within_the_step_came_from_where_it_was():
-    """At SUMO steps of 1 s a car turning left across the ego's lane was 1.7 m on the
-    ego's left a step before and 2.5 m on its right at the contact: it came from the
-    left, into the ego (the side at the contact alone read it as moving away)."""
+    """At long SUMO steps a car beside the ego can be on its left a step before and on
+    its right at the contact: it came from the left, into the ego (the side at the
+    contact alone read it as moving away)."""
     assert not _side_by_side(other_d_before=5.5, ego_d_before=2.0)
+
+
+def test_only_a_car_beside_the_ego_on_its_road_can_move_into_it():
+    """The same sideways jump by a car crossing the road (a junction: who had the right
+    of way is not known here), by one on another road, or by one that was ahead of the
+    ego a step before (a leader the ego ran into) leaves the contact the ego's."""
+    assert _side_by_side(other_d_before=-3.2, ego_d_before=1.55, other_yaw=1.57)
+    assert _side_by_side(other_d_before=-3.2, ego_d_before=1.55, other_lane=-1)
+    assert _side_by_side(other_d_before=-3.2, ego_d_before=1.55, other_s_before=6.0)
 
 
 def _from_behind(other_lane: int, target_lane: int, mode: str = "change"):
@@ -88,6 +100,7 @@ def _from_behind(other_lane: int, target_lane: int, mode: str = "change"):
     car = Neighbours(("car",), np.array([-4.2]), np.array([2.6]), np.zeros(1),
                      np.array([4.0]), np.zeros(1), np.array([5.0]), np.array([1.8]),
                      np.array([-4.2]), np.array([2.6]), np.array([other_lane]))  # fmt: skip
+    assert cfg.vehicle.cg_to_rear < 4.2  # its centre behind the ego's rear bumper
     tracker = controlled.CollisionTracker()
     controlled.check_contacts(10.0, pose, 0.0, 1.0, mode, car, cfg, tracker, None, target_lane)
     assert [e["other"] for e in tracker.events] == ["car"]  # they touch
@@ -102,4 +115,5 @@ def test_a_car_that_runs_into_an_ego_pulling_out_of_its_lane_is_at_fault():
     assert not _from_behind(other_lane=1, target_lane=0)
     assert _from_behind(other_lane=0, target_lane=0)
     assert _from_behind(other_lane=1, target_lane=-1)
-    assert not _from_behind(other_lane=1, target_lane=-1, mode="keep")
+    assert _from_behind(other_lane=-1, target_lane=0)  # on another road
+    assert _from_behind(other_lane=1, target_lane=-1, mode="keep")  # not in line: its corner

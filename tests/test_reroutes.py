@@ -74,7 +74,7 @@ class _FakeVehicle:
         return lambda *args: None
 
 
-def test_the_rerouting_device_is_off_while_the_stack_drives_and_back_after():
+def test_the_rerouting_device_is_off_while_the_run_drives_and_back_after():
     from types import SimpleNamespace
 
     import libsumo
@@ -85,7 +85,7 @@ def test_the_rerouting_device_is_off_while_the_stack_drives_and_back_after():
     veh = _FakeVehicle()
     api = SimpleNamespace(vehicle=veh, constants=libsumo.constants)
     bridge = SumoBridge(api, "ego", default_config().vehicle, 100.0)
-    assert bridge.pin_route() == ("a", "b")
+    bridge.pin_route()
     assert veh.params["device.rerouting.period"] == "0"
-    bridge.give_back()
+    bridge.unpin_route()
     assert veh.params["device.rerouting.period"] == "5.00"

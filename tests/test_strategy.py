@@ -490,3 +490,16 @@ def test_a_sharp_change_enters_the_lane_with_its_nose_first():
     square = s[np.argmax(d - 0.5 * veh.width < 1.6)]  # a footprint held square to the road
     assert enter == pytest.approx(first)
     assert enter < square - 1.0
+
+
+def test_a_forced_merge_crawling_up_to_its_entry_stops_for_a_car_it_meant_to_let_pass():
+    """As above, with the car 20 m behind among those the merge lets pass: the plan that
+    goes on (following whoever is ahead) waits for nobody, so it stops all the same."""
+    p, lay, path, entry = _merge_committed_near_the_end()
+    p.change = dataclasses.replace(p.change, let_pass=("fast",))
+    s, v = entry - 0.3, 0.3
+    ego = ego_at(s, float(np.interp(s, path.s, path.d)), 0, v)
+    cars = traffic(("fast", s - 20.0, 4.0, 1, 11.0))
+    ref = p.plan(ego, lane_end_walls(LINE, lay, s, v, cars, p.cfg.road, 150.0))
+    assert ref.mode == "change" and p.change.path is path
+    assert ref.sample(entry)["speed"] < 0.05

@@ -589,9 +589,11 @@ class ApfPlanner:
         sees them in one lane only, and were run into by their own lanes' cars.)"""
         if not is_wall(change.target_id) or ego.lane != change.from_lane or not go.ok:
             return None
-        sel, others = self._others_in(ego, traffic, change.target_lane, change.let_pass)
         path, lane = change.path, change.target_lane
-        if self._followers_can_stay_behind(ego, traffic, sel, others.stay_behind, path, lane, go):
+        sel, others = self._others_in(ego, traffic, lane)
+        # every car behind is a follower here, those it meant to let pass too: ``go``
+        # waits for none of them
+        if self._followers_can_stay_behind(ego, traffic, sel, others.rel_s >= 0.0, path, lane, go):
             return None
         entry = self._entry(ego.s, path, lane)
         braking = ego.speed**2 / (2.0 * self.cfg.speed.lc_max_decel)

@@ -172,23 +172,25 @@ class SumoBridge:
         veh.setWidth(self.ego_id, self.vehicle.width)
 
     def give_back(self) -> None:
-        """SUMO drives the vehicle again: its default speed and lane-change modes, its
-        own car-following speed and its rerouting (the size we gave it stays)."""
+        """SUMO drives the vehicle again: its default speed and lane-change modes and its
+        own car-following speed (the size we gave it stays)."""
         veh = self.api.vehicle
         veh.setSpeedMode(self.ego_id, 31)
         veh.setLaneChangeMode(self.ego_id, 1621)
         veh.setSpeed(self.ego_id, -1.0)
-        if self._rerouting_period is not None:
-            veh.setParameter(self.ego_id, _REROUTING_PERIOD, self._rerouting_period)
 
-    def pin_route(self) -> tuple[str, ...]:
-        """The ego's route now, with its rerouting device's periodic rerouting switched
-        off: the run drives the route it took over (its geometry is built once)."""
+    def pin_route(self) -> None:
+        """Switch off the ego's rerouting device's periodic rerouting: the run drives the
+        route it took over (its geometry is built once). ``unpin_route`` undoes it."""
         veh = self.api.vehicle
         if veh.getParameter(self.ego_id, "has.rerouting.device") == "true":
             self._rerouting_period = veh.getParameter(self.ego_id, _REROUTING_PERIOD)
             veh.setParameter(self.ego_id, _REROUTING_PERIOD, "0")
-        return tuple(veh.getRoute(self.ego_id))
+
+    def unpin_route(self) -> None:
+        if self._rerouting_period is not None:
+            self.api.vehicle.setParameter(self.ego_id, _REROUTING_PERIOD, self._rerouting_period)
+            self._rerouting_period = None
 
     def rerouted(self, route: tuple[str, ...]) -> bool:
         """Whether SUMO's route for the ego no longer begins with ``route`` (a rerouter,
@@ -199,13 +201,13 @@ class SumoBridge:
 
     def restore_route(self, route: tuple[str, ...]) -> tuple[str, ...] | None:
         """Give SUMO ``route`` back from the ego's edge on: SUMO's route then (the edges
-        passed stay in it), None while the ego is on an edge off it (inside a junction:
-        try again next step)."""
+        passed stay in it, so its route index is ``route``'s too), None while the ego is
+        on an edge off it (inside a junction: try again next step)."""
         veh = self.api.vehicle
-        edge = veh.getRoadID(self.ego_id)
-        if edge not in route:
+        k = veh.getRouteIndex(self.ego_id)
+        if not 0 <= k < len(route) or veh.getRoadID(self.ego_id) != route[k]:
             return None
-        veh.setRoute(self.ego_id, route[route.index(edge):])
+        veh.setRoute(self.ego_id, route[k:])
         return tuple(veh.getRoute(self.ego_id))
 
     def ego_pose(self) -> EgoPose:

@@ -107,6 +107,8 @@ def read_sumocfg(path: Path) -> SumoConfig:
         raise InputError(f"{path}: step-length {step} must be > 0")
     begin = _float_option(root, path, "begin", 0.0)
     end = _float_option(root, path, "end", None)
+    if end is not None and end < 0:  # SUMO's -1: no end
+        end = None
     return SumoConfig(path.resolve(), net_file, routes, step, begin, end)
 
 
