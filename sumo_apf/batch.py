@@ -52,8 +52,8 @@ from sumo_apf.study import RunSpec, Study, write_scaled_sumocfg
 
 # summary.json keys copied into runs.parquet (all numbers; None -> NaN)
 METRICS = (
-    "collisions", "sumo_collisions", "min_ttc_s", "tet_s", "tit_s2", "min_ttc_2d_s",
-    "min_thw_s", "max_drac_mps2", "mean_speed_mps", "distance_m", "lane_changes",
+    "collisions", "at_fault_collisions", "sumo_collisions", "min_ttc_s", "tet_s", "tit_s2",
+    "min_ttc_2d_s", "min_thw_s", "max_drac_mps2", "mean_speed_mps", "distance_m", "lane_changes",
     "simulated_duration_s", "teleports", "solver_failures", "planner_fallbacks",
     "safety_row_relaxed", "peak_lat_accel_mps2", "rms_tracking_error_m", "emergency_brakings",
     "red_lights_passed", "perception_rms_position_error_m", "perception_rms_speed_error_mps",

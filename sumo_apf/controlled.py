@@ -428,6 +428,7 @@ class ControlledVehicle:
         out = {
             **self.info,
             "collisions": len(self.contacts.events),
+            "at_fault_collisions": sum(bool(e["ego_at_fault"]) for e in self.contacts.events),
             "collision_events": self.contacts.events,
             "sumo_collisions": len(self.sumo_contacts.events),
             "sumo_collision_events": self.sumo_contacts.events,

@@ -203,6 +203,7 @@ def _fleet_summary(fleet, head: dict, wall: float) -> dict:
         "not_departed": sorted(set(fleet.select.ids) - {c.vid for c in fleet.finished}),
         **_totals(vehicles),
         "collisions": len(pairs), "collision_events": pairs,
+        "at_fault_collisions": sum(bool(e["at_fault"]) for e in pairs),
         "sumo_collisions": len(fleet.sumo_collisions.events),
         "sumo_collision_events": fleet.sumo_collisions.events,
         "network_collisions": network_collisions(pairs, fleet.sumo_collisions.events,

@@ -19,6 +19,7 @@ COLUMNS = (
     ("mean_kmh", "mean_speed_mps", 3.6),
     ("lane_changes", "lane_changes", None),
     ("collisions", "collisions", None),
+    ("at_fault", "at_fault_collisions", None),
     ("min_ttc_s", "min_ttc_s", 1.0),
     ("tet_s", "tet_s", 1.0),
     ("tit_s2", "tit_s2", 1.0),
@@ -147,10 +148,16 @@ def batch_table(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
         km = float(pd.to_numeric(ok["distance_m"]).sum()) / 1000.0
         q = (np.quantile(ttc, [0.05, 0.5, 0.95], method="inverted_cdf") if n
              else [np.nan] * 3)  # fmt: skip
+        # (a table from before the column: NaN)
+        faulted = pd.to_numeric(ok.get("at_fault_collisions", pd.Series(np.nan, ok.index)))
+        own = int((faulted > 0).sum())
+        own_lo, own_hi = wilson(own, n) if faulted.notna().all() else (np.nan, np.nan)
         row = dict(zip(by, key, strict=True))
         row.update({
             "runs": len(g), "failed": int((g["status"] != "complete").sum()),
             "collision_rate": coll / n if n else np.nan, "collision_lo": lo, "collision_hi": hi,
+            "at_fault_rate": own / n if n and faulted.notna().all() else np.nan,
+            "at_fault_lo": own_lo, "at_fault_hi": own_hi,
             "ttc_below_1.5s": float(np.mean(ttc < TTC_CONFLICT)) if n else np.nan,
             "min_ttc_q05": q[0], "min_ttc_q50": q[1], "min_ttc_q95": q[2],
             "tet_s_per_km": float(ok["tet_s"].sum()) / km if km > 0 else np.nan,

@@ -102,3 +102,21 @@ def test_penetration_is_compared_on_the_same_seeds():
     assert figures["net_kmh"] == pytest.approx(3.6 * (18 + 18 + 19) / 3)
     assert figures["ssm_min_ttc_q50"] == pytest.approx(3.0)
     assert paired_penetration(table[table["penetration"] == 0.0]).empty
+
+
+def test_batch_table_gives_the_share_of_runs_with_a_contact_of_the_egos_fault():
+    """4 complete runs: two with contacts, one of them the ego's: a collision rate of 1/2
+    and an at-fault rate of 1/4 with its Wilson interval; a table from before the column
+    (no ``at_fault_collisions``) reads NaN, not 0."""
+    from sumo_apf.stats import batch_table
+
+    base = {"planner": "apf", "status": "complete", "min_ttc_s": 5.0, "tet_s": 0.0,
+            "tit_s2": 0.0, "distance_m": 1000.0, "mean_speed_mps": 20.0, "lane_changes": 1}
+    rows = [{**base, "collisions": c, "at_fault_collisions": f}
+            for c, f in ((0, 0), (2, 1), (1, 0), (0, 0))]  # fmt: skip
+    row = batch_table(pd.DataFrame(rows), ["planner"]).loc["apf"]
+    assert row["collision_rate"] == pytest.approx(0.5)
+    assert row["at_fault_rate"] == pytest.approx(0.25)
+    assert (row["at_fault_lo"], row["at_fault_hi"]) == pytest.approx(wilson(1, 4))
+    old = batch_table(pd.DataFrame(rows).drop(columns="at_fault_collisions"), ["planner"])
+    assert math.isnan(old.loc["apf", "at_fault_rate"])
