@@ -31,13 +31,19 @@ def _default_out(config: Path, seed: int) -> Path:
     return Path("runs") / f"{config.stem}-seed{seed}-{stamp}"
 
 
+def _at_fault(summary: dict) -> str:
+    """' (N at fault)' after a count of contacts, if there were any."""
+    return f" ({summary['at_fault_collisions']} at fault)" if summary["collisions"] else ""
+
+
 def _print_summary(summary: dict, out_dir: Path) -> None:
     rows = [
         ("status", f"{summary['status']} ({summary['ended_by']})"),
         ("simulated", f"{summary['simulated_duration_s']:.1f} s"),
         ("distance", f"{summary['distance_m']:.0f} m"),
         ("mean speed", f"{3.6 * summary['mean_speed_mps']:.1f} km/h"),
-        ("collisions (ego / SUMO)", f"{summary['collisions']} / {summary['sumo_collisions']}"),
+        ("collisions (ego / SUMO)", f"{summary['collisions']}{_at_fault(summary)} / "
+                                    f"{summary['sumo_collisions']}"),
         ("teleports", str(summary["teleports"])),
         ("solver failures", str(summary["solver_failures"])),
         ("lane changes", str(summary["lane_changes"])),
@@ -51,8 +57,8 @@ def _print_summary(summary: dict, out_dir: Path) -> None:
         rows.insert(1, ("controlled vehicles", f"{summary['controlled_vehicles']} "
                         f"({summary['vehicles_failed']} failed, "
                         f"{summary['declined_vehicles']} declined)"))  # fmt: skip
-        rows[5] = ("collisions (ours / SUMO's)",
-                   f"{summary['collisions']} / {summary['sumo_collisions']}")  # fmt: skip
+        rows[5] = ("collisions (ours / SUMO's)", f"{summary['collisions']}{_at_fault(summary)}"
+                   f" / {summary['sumo_collisions']}")  # fmt: skip
     network = summary.get("network", {}).get("all")
     if network and network["vehicles"]:
         rows.insert(-1, ("network mean speed", f"{3.6 * network['mean_speed_mps']:.1f} km/h "
