@@ -490,9 +490,9 @@ def check_contacts(t, pose, s, d, mode, traffic, cfg: SimConfig, tracker: Collis
     - it came from behind (in line, or with its centre behind the ego's rear, headed
       the same way) while the ego kept its lane, or while the ego changed out of the
       other's lane (``target_lane``: the lane a change heads for; -1, not known, counts
-      as into it). SUMO's drivers see a
-      driven car in one lane only: one drove into the rear of an ego pulling out of its
-      turn lane, as soon as SUMO counted the ego in the lane it pulled into;
+      as into it). SUMO's drivers see a driven car in one lane only: one drove into the
+      rear of an ego pulling out of its turn lane, as soon as SUMO counted the ego in
+      the lane it pulled into;
     - or the other, headed the same way on the ego's road and beside it the step before,
       moved sideways into the ego: its lateral speed towards the ego, over that step,
       more than the ego's towards it (by ``_LATERAL_NOISE``). ``before``: (t [s], s [m],
@@ -520,7 +520,9 @@ def check_contacts(t, pose, s, d, mode, traffic, cfg: SimConfig, tracker: Collis
         from_behind = traffic.s[i] < s and abs(traffic.d[i] - d) < _REAR_END_OFFSET
         # changing out of the lane of a car that follows in it (on the ego's road), its
         # centre behind the ego's rear bumper
-        leaving = (mode == "change" and 0 <= target_lane != traffic.lane[i] >= 0 and same_way
+        other_lane = traffic.lane[i]
+        leaving = (mode == "change" and target_lane >= 0 and other_lane >= 0
+                   and other_lane != target_lane and same_way
                    and traffic.s[i] < s - v.cg_to_rear)  # fmt: skip
         rear_ended = (from_behind and mode != "change") or leaving
         beside = same_way and _moved_into(before, traffic, i, t, s, d, v.length)
@@ -543,7 +545,7 @@ def _moved_into(before: tuple | None, traffic, i: int, t: float, s: float, d: fl
         return False
     t0, s0, d0, previous = before
     vid = traffic.ids[i]
-    if t0 is None or not t > t0 or vid not in previous.ids or traffic.lane[i] < 0:
+    if not t > t0 or vid not in previous.ids or traffic.lane[i] < 0:
         return False
     j = previous.ids.index(vid)
     if previous.lane[j] < 0 or previous.entering[j] or traffic.entering[i]:

@@ -148,15 +148,15 @@ def batch_table(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
         km = float(pd.to_numeric(ok["distance_m"]).sum()) / 1000.0
         q = (np.quantile(ttc, [0.05, 0.5, 0.95], method="inverted_cdf") if n
              else [np.nan] * 3)  # fmt: skip
-        # (a table from before the column: NaN)
-        faulted = pd.to_numeric(ok.get("at_fault_collisions", pd.Series(np.nan, ok.index)))
-        own = int((faulted > 0).sum())
-        own_lo, own_hi = wilson(own, n) if faulted.notna().all() else (np.nan, np.nan)
+        own_rate = own_lo = own_hi = np.nan  # (a table from before the column)
+        if "at_fault_collisions" in ok:
+            own = int((pd.to_numeric(ok["at_fault_collisions"]) > 0).sum())
+            own_rate, (own_lo, own_hi) = (own / n if n else np.nan), wilson(own, n)
         row = dict(zip(by, key, strict=True))
         row.update({
             "runs": len(g), "failed": int((g["status"] != "complete").sum()),
             "collision_rate": coll / n if n else np.nan, "collision_lo": lo, "collision_hi": hi,
-            "at_fault_rate": own / n if n and faulted.notna().all() else np.nan,
+            "at_fault_rate": own_rate,
             "at_fault_lo": own_lo, "at_fault_hi": own_hi,
             "ttc_below_1.5s": float(np.mean(ttc < TTC_CONFLICT)) if n else np.nan,
             "min_ttc_q05": q[0], "min_ttc_q50": q[1], "min_ttc_q95": q[2],

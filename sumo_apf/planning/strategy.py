@@ -595,9 +595,8 @@ class ApfPlanner:
         # waits for none of them
         if self._followers_can_stay_behind(ego, traffic, sel, others.rel_s >= 0.0, path, lane, go):
             return None
-        entry = self._entry(ego.s, path, lane)
         braking = ego.speed**2 / (2.0 * self.cfg.speed.lc_max_decel)
-        return self._stop_within(ego, 0.5 * (braking + entry)) if braking < entry else None
+        return self._stop_within(ego, 0.5 * (braking + self._entry(ego.s, path, lane)))
 
     def _stop_within(self, ego: EgoObservation, enter: float) -> SpeedPlan | None:
         """A plan that stops ``enter`` [m] ahead if the ego can, braking at
